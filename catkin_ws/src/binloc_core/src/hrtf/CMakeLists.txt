@@ -4,12 +4,13 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MYSOFA REQUIRED IMPORTED_TARGET libmysofa)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
-add_library(binloc_hrtf hrtf_set.cpp broadband_delay.cpp)
+add_library(binloc_hrtf hrtf_set.cpp broadband_delay.cpp real_dft.cpp)
 target_link_libraries(binloc_hrtf PUBLIC binloc_common PRIVATE PkgConfig::MYSOFA PkgConfig::FFTW3)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_hrtf
-    ${PROJECT_SOURCE_DIR}/test/hrtf/test_hrtf_set.cpp)
+    ${PROJECT_SOURCE_DIR}/test/hrtf/test_hrtf_set.cpp
+    ${PROJECT_SOURCE_DIR}/test/hrtf/test_real_dft.cpp)
   target_link_libraries(test_hrtf binloc_hrtf binloc_io gtest_main)
 endif()
 

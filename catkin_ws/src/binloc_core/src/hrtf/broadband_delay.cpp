@@ -3,36 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include <fftw3.h>
-
 #include "binloc/common/angles.h"
+#include "binloc/hrtf/real_dft.h"
 
 namespace binloc {
 
-std::vector<std::complex<double>> realDft(const float* x, size_t n, size_t fft_size) {
-  std::vector<double> in(fft_size, 0.0);
-  std::copy(x, x + std::min(n, fft_size), in.begin());
-  std::vector<std::complex<double>> out(fft_size / 2 + 1);
-  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(fft_size), in.data(),
-                                        reinterpret_cast<fftw_complex*>(out.data()), FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
-  return out;
-}
-
 namespace {
-
-// Inverse real DFT to a full-length double signal (FFTW's c2r destroys its input: copy).
-std::vector<double> inverseRealDftFull(std::vector<std::complex<double>> X, size_t fft_size) {
-  X.resize(fft_size / 2 + 1, 0.0);
-  std::vector<double> out(fft_size);
-  fftw_plan plan = fftw_plan_dft_c2r_1d(static_cast<int>(fft_size), reinterpret_cast<fftw_complex*>(X.data()),
-                                        out.data(), FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
-  for (double& v : out) v /= static_cast<double>(fft_size);
-  return out;
-}
 
 size_t nextPow2(size_t n) {
   size_t p = 1;
@@ -41,11 +17,6 @@ size_t nextPow2(size_t n) {
 }
 
 }  // namespace
-
-std::vector<float> inverseRealDft(const std::vector<std::complex<double>>& X, size_t fft_size, size_t n) {
-  const std::vector<double> full = inverseRealDftFull(X, fft_size);
-  return std::vector<float>(full.begin(), full.begin() + std::min(n, fft_size));
-}
 
 double broadbandDelay(const float* h, size_t n, double sample_rate, double max_frequency_hz) {
   // 4x zero padding keeps the cepstrum's time aliasing negligible.
@@ -63,12 +34,7 @@ double broadbandDelay(const float* h, size_t n, double sample_rate, double max_f
     cep[q] *= 2.0;
     cep[m - q] = 0.0;
   }
-  std::vector<double> cep_in(cep);
-  std::vector<std::complex<double>> Hmin(m / 2 + 1);
-  fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(m), cep_in.data(),
-                                        reinterpret_cast<fftw_complex*>(Hmin.data()), FFTW_ESTIMATE);
-  fftw_execute(plan);
-  fftw_destroy_plan(plan);
+  const std::vector<std::complex<double>> Hmin = realDft(cep.data(), m, m);
 
   // Cross-correlation of h with h_min, upsampled 8x by zero-padding its spectrum.
   const size_t up = 8;

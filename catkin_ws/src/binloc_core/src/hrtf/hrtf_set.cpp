@@ -11,6 +11,7 @@
 
 #include "binloc/common/angles.h"
 #include "binloc/hrtf/broadband_delay.h"
+#include "binloc/hrtf/real_dft.h"
 
 namespace binloc {
 namespace {
@@ -36,6 +37,34 @@ std::string mysofaErrorText(int err) {
 struct SofaDeleter {
   void operator()(MYSOFA_HRTF* h) const { mysofa_free(h); }
 };
+
+// e^{-j 2 pi k d / n} for k = 0, 1, ...: the spectrum of a delay of d samples on an n-point DFT,
+// by recurrence (one complex product per bin instead of a sincos; HRTF processing evaluates
+// ~10^6 of them). Re-anchored on the exact value every 64 bins so that rounding cannot build up.
+class Phasor {
+ public:
+  Phasor(double delay_samples, size_t fft_size)
+      : omega_(-2.0 * kPi * delay_samples / static_cast<double>(fft_size)), step_(std::polar(1.0, omega_)) {}
+  std::complex<double> value() const { return value_; }
+  void next() {
+    ++k_;
+    value_ = (k_ % 64 == 0) ? std::polar(1.0, omega_ * static_cast<double>(k_)) : value_ * step_;
+  }
+
+ private:
+  double omega_;
+  std::complex<double> step_, value_{1.0, 0.0};
+  size_t k_ = 0;
+};
+
+// Delays a spectrum (bins 0..n/2 of an n-point DFT) by d samples, in place.
+void applyDelay(std::vector<std::complex<double>>& spectrum, double delay_samples, size_t fft_size) {
+  Phasor delay(delay_samples, fft_size);
+  for (auto& bin : spectrum) {
+    bin *= delay.value();
+    delay.next();
+  }
+}
 
 // Elevation of a measurement treated as 0 (the file's ring is at exactly 0 deg).
 constexpr double kRingElevationToleranceDeg = 0.5;
@@ -105,8 +134,7 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
       const float* h = sofa->DataIR.values + (r.index * 2 + ear) * set.taps_;
       delay[ear] = broadbandDelay(h, set.taps_, set.sample_rate_);
       aligned[ear] = realDft(h, set.taps_, set.aligned_fft_);
-      for (size_t k = 0; k < bins; ++k)
-        aligned[ear][k] *= std::polar(1.0, 2.0 * kPi * k * delay[ear] / set.aligned_fft_);
+      applyDelay(aligned[ear], -delay[ear], set.aligned_fft_);
     }
     set.measured_delay_.push_back(delay);
     set.measured_aligned_.push_back(std::move(aligned));
@@ -127,10 +155,11 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
       const auto& b = set.measured_aligned_[next][ear];
       const double shift = set.measured_delay_[next][ear] - set.measured_delay_[m][ear];
       std::complex<double> aligned_dot = 0.0, raw_dot = 0.0;
-      for (size_t k = 0; k < bins; ++k) {
+      Phasor rotation(-shift, set.aligned_fft_);
+      for (size_t k = 0; k < bins; ++k, rotation.next()) {
         aligned_dot += a[k] * std::conj(b[k]);
         // Raw responses: H = A e^{-j w d}, so H_a conj(H_b) = A_a conj(A_b) e^{j w (d_b - d_a)}.
-        raw_dot += a[k] * std::conj(b[k]) * std::polar(1.0, 2.0 * kPi * k * shift / set.aligned_fft_);
+        raw_dot += a[k] * std::conj(b[k]) * rotation.value();
       }
       set.align_pair_[m][ear] = aligned_dot.real() >= raw_dot.real();
     }
@@ -187,12 +216,12 @@ void HrtfSet::interpolate(double azimuth_rad, HrirPair& out) const {
     const auto& a0 = measured_aligned_[i0][ear];
     const auto& a1 = measured_aligned_[i1][ear];
     if (align_pair_[i0][ear]) {  // delay and aligned remainder interpolated separately
-      for (size_t k = 0; k < bins; ++k)
-        spectrum[k] = ((1.0 - w) * a0[k] + w * a1[k]) * std::polar(1.0, -2.0 * kPi * k * delay / aligned_fft_);
+      for (size_t k = 0; k < bins; ++k) spectrum[k] = (1.0 - w) * a0[k] + w * a1[k];
+      applyDelay(spectrum, delay, aligned_fft_);
     } else {  // the responses themselves (see load)
-      for (size_t k = 0; k < bins; ++k)
-        spectrum[k] = (1.0 - w) * a0[k] * std::polar(1.0, -2.0 * kPi * k * d0 / aligned_fft_) +
-                      w * a1[k] * std::polar(1.0, -2.0 * kPi * k * d1 / aligned_fft_);
+      Phasor delay0(d0, aligned_fft_), delay1(d1, aligned_fft_);
+      for (size_t k = 0; k < bins; ++k, delay0.next(), delay1.next())
+        spectrum[k] = (1.0 - w) * a0[k] * delay0.value() + w * a1[k] * delay1.value();
     }
     (ear == 0 ? out.left : out.right) = inverseRealDft(spectrum, aligned_fft_, taps_);
     (ear == 0 ? out.delay_left : out.delay_right) = delay;

@@ -7,7 +7,7 @@
 #include <complex>
 
 #include "binloc/common/angles.h"
-#include "binloc/hrtf/broadband_delay.h"
+#include "binloc/hrtf/real_dft.h"
 
 namespace binloc {
 

@@ -9,6 +9,7 @@
 
 #include "binloc/common/angles.h"
 #include "binloc/hrtf/broadband_delay.h"
+#include "binloc/hrtf/real_dft.h"
 #include "binloc/hrtf/hrtf_set.h"
 
 namespace binloc {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "binloc/common/angles.h"
-#include "binloc/hrtf/broadband_delay.h"
+#include "binloc/hrtf/real_dft.h"
 #include "binloc/render/binaural_renderer.h"
 
 namespace binloc {

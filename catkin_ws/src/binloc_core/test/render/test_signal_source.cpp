@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binloc/hrtf/broadband_delay.h"
+#include "binloc/hrtf/real_dft.h"
 #include "binloc/render/signal_source.h"
 
 namespace binloc {

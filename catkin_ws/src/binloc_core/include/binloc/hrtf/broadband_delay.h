@@ -28,10 +28,4 @@ constexpr double kDelayBandHz = 1500.0;
 /// cross-spectrum of h and its minimum-phase version below max_frequency_hz.
 double broadbandDelay(const float* h, size_t n, double sample_rate, double max_frequency_hz = kDelayBandHz);
 
-/// Real DFT of x zero-padded (or truncated) to fft_size points: bins 0..fft_size/2.
-std::vector<std::complex<double>> realDft(const float* x, size_t n, size_t fft_size);
-
-/// Inverse of realDft: the first n samples of the real signal whose bins 0..fft_size/2 are X.
-std::vector<float> inverseRealDft(const std::vector<std::complex<double>>& X, size_t fft_size, size_t n);
-
 }  // namespace binloc
