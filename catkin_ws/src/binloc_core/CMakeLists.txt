@@ -18,14 +18,8 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 # The ROS-free library is one small library per module (src/<module>/ builds binloc_<module>),
 # in dependency order; the ROS shell (ros/) and the CLIs (tools/) only translate.
 set(BINLOC_MODULES common io hrtf likelihood render filter replay control sim component)
-# Exported: the modules that declare their library (modules still being written do not yet).
-set(BINLOC_CORE_LIBRARIES)
-foreach(module ${BINLOC_MODULES})
-  file(READ ${PROJECT_SOURCE_DIR}/src/${module}/CMakeLists.txt module_cmake)
-  if(module_cmake MATCHES "add_library\\(binloc_${module}[ \n\)]")
-    list(APPEND BINLOC_CORE_LIBRARIES binloc_${module})
-  endif()
-endforeach()
+# Exported to other packages: every module's library.
+list(TRANSFORM BINLOC_MODULES PREPEND binloc_ OUTPUT_VARIABLE BINLOC_CORE_LIBRARIES)
 
 catkin_package(
   INCLUDE_DIRS include
