@@ -122,6 +122,7 @@ void BinlocNodelet::onInit() {
   diagnostics_->add("binloc: control task", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnoseTask(s, 1); });
   diagnostics_->add("binloc: inputs", this, &BinlocNodelet::diagnoseInputs);
   diagnostics_->add("binloc: latency", this, &BinlocNodelet::diagnoseLatency);
+  diagnostics_->add("binloc: bad numbers", this, &BinlocNodelet::diagnoseBadNumbers);
 
   // ---- tasks
   running_ = true;
@@ -515,6 +516,42 @@ void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper&
     status.add("audio-to-command p50 (ms)", command_latency_.percentile(0.5) * 1e3);
     status.add("audio-to-command p99 (ms)", command_latency_.percentile(0.99) * 1e3);
   }
+}
+
+void BinlocNodelet::diagnoseBadNumbers(diagnostic_updater::DiagnosticStatusWrapper& status) {
+  const StatePort& s = last_state_;
+  const std::uint64_t windows = s.nonfinite_windows + s.silent_windows;
+  const std::uint64_t total = s.nonfinite_chunks + windows + s.nonfinite_inputs + s.filter.total() + s.posterior_rejections;
+  // The counts are the record; the level says whether bad numbers arrived since the last report:
+  // WARN when they were skipped, ERROR when a posterior had to be thrown away (filter reset).
+  const std::uint64_t rejected = s.posterior_rejections - rejections_reported_;
+  const std::uint64_t fresh = total - bad_numbers_reported_;
+  if (rejected > 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "%lu non-finite posteriors not published, filter reset",
+                    static_cast<unsigned long>(rejected));
+  } else if (fresh > 0) {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu bad numbers skipped since the last report (%lu in total)",
+                    static_cast<unsigned long>(fresh), static_cast<unsigned long>(total));
+  } else {
+    status.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "none since the last report (%lu in total)",
+                    static_cast<unsigned long>(total));
+  }
+  bad_numbers_reported_ = total;
+  rejections_reported_ = s.posterior_rejections;
+  status.add("non-finite audio chunks", s.nonfinite_chunks);
+  status.add("non-finite audio samples", s.nonfinite_samples);
+  status.add("windows with non-finite samples", s.nonfinite_windows);
+  status.add("silent windows", s.silent_windows);
+  status.add("non-finite poses or neck positions", s.nonfinite_inputs);
+  status.add("posteriors rejected", s.posterior_rejections);
+  status.add("filter: invalid likelihood points", s.filter.invalid_likelihood_points);
+  status.add("filter: rejected components", s.filter.rejected_components);
+  status.add("filter: rejected motions", s.filter.rejected_motions);
+  status.add("filter: failed innovations", s.filter.failed_innovations);
+  status.add("filter: failed downdates", s.filter.failed_downdates);
+  status.add("filter: dropped hypotheses", s.filter.dropped_hypotheses);
+  status.add("filter: skipped updates", s.filter.skipped_updates);
+  status.add("filter: resets", s.filter.resets);
 }
 
 }  // namespace binloc_core

@@ -68,6 +68,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   void diagnoseTask(diagnostic_updater::DiagnosticStatusWrapper& status, std::size_t task);
   void diagnoseInputs(diagnostic_updater::DiagnosticStatusWrapper& status);
   void diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void diagnoseBadNumbers(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::unique_ptr<binloc::component::Component> component_;
   Frames frames_;
@@ -105,6 +106,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::atomic<bool> running_{false};
   std::deque<binloc::Pose2> head_path_;
   binloc::component::StatePort last_state_;
+  std::uint64_t bad_numbers_reported_ = 0, rejections_reported_ = 0;  // at the last diagnostics report
   RollingPercentiles posterior_latency_{1200}, command_latency_{600};
   std::ofstream timing_log_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cinttypes>
+#include <cmath>
 
 namespace binloc {
 namespace component {
@@ -14,7 +15,7 @@ AudioAccumulator::AudioAccumulator(double sample_rate, std::size_t window_frames
 
 void AudioAccumulator::clear() {
   streaming_ = false;
-  start_index_ = end_index_ = taken_end_index_ = 0;
+  start_index_ = end_index_ = taken_end_index_ = nonfinite_end_ = 0;
 }
 
 bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
@@ -44,16 +45,28 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
   if (!streaming_) {
     streaming_ = true;
     start_index_ = taken_end_index_ = end_index_ = chunk.first_sample_index;
+    nonfinite_end_ = 0;  // the indices may restart lower: forget the old stream's marks
   }
   xruns_ = chunk.xrun_count;
   ref_stamp_ = chunk.stamp;
   ref_index_ = chunk.first_sample_index;
 
   const std::size_t frames = std::min<std::size_t>(chunk.frames, AudioChunk::kMaxFrames);
+  std::uint64_t nonfinite = 0;
   for (std::size_t f = 0; f < frames; ++f) {
     const std::size_t slot = static_cast<std::size_t>((end_index_ + f) % capacity_frames_);
-    history_[2 * slot] = chunk.samples[2 * f];
-    history_[2 * slot + 1] = chunk.samples[2 * f + 1];
+    const float left = chunk.samples[2 * f], right = chunk.samples[2 * f + 1];
+    history_[2 * slot] = left;
+    history_[2 * slot + 1] = right;
+    const int bad = (std::isfinite(left) ? 0 : 1) + (std::isfinite(right) ? 0 : 1);
+    if (bad > 0) {
+      nonfinite += static_cast<std::uint64_t>(bad);
+      nonfinite_end_ = end_index_ + f + 1;
+    }
+  }
+  if (nonfinite > 0) {
+    ++nonfinite_chunks_;
+    nonfinite_samples_ += nonfinite;
   }
   end_index_ += frames;
   start_index_ = std::max(start_index_, end_index_ > capacity_frames_ ? end_index_ - capacity_frames_ : 0);
@@ -72,6 +85,7 @@ double AudioAccumulator::takeWindow(float* out) {
     out[2 * f + 1] = history_[2 * slot + 1];
   }
   taken_end_index_ = end_index_;
+  last_window_nonfinite_ = nonfinite_end_ > first;
   const double centre = static_cast<double>(first) + 0.5 * static_cast<double>(window_frames_);
   return ref_stamp_ + (centre - static_cast<double>(ref_index_)) / sample_rate_;
 }

@@ -154,8 +154,24 @@ void Component::drainInputs() {
     audio_in_.popFront();
   }
   StampedPose pose;
-  while (pose_in_.tryPop(pose)) poses_.push(pose);
-  if (neck_in_.fetch()) neck_ = neck_in_.front();
+  while (pose_in_.tryPop(pose)) {
+    if (std::isfinite(pose.stamp) && std::isfinite(pose.pose.x) && std::isfinite(pose.pose.y) &&
+        std::isfinite(pose.pose.yaw)) {
+      poses_.push(pose);
+    } else {
+      ++nonfinite_inputs_;  // a window needing this time raises e_no_tf beyond tf_tolerance
+    }
+  }
+  if (neck_in_.fetch()) {
+    const NeckInput& in = neck_in_.front();
+    if (!std::isfinite(in.position)) {
+      ++nonfinite_inputs_;  // keep the last finite angle; the fault state is still news
+      neck_.fault = in.fault;
+      std::memcpy(neck_.detail, in.detail, sizeof(neck_.detail));
+    } else {
+      neck_ = in;
+    }
+  }
 }
 
 void Component::filterTask(std::int64_t release_ns) {
@@ -192,6 +208,9 @@ void Component::runFilterStep(std::int64_t release_ns) {
 
   LikelihoodPort& lik = likelihood_.back();
   pipeline_->estimate(window_.data(), lik);
+  // Stage 1 refuses a window of bad numbers or digital silence: it then carries no direction,
+  // and the filter below only predicts.
+  if (!lik.valid) ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : silent_windows_);
   lik.header.seq = windows_;
   lik.header.stamp = t;
   lik.header.audio_arrival_ns = newest_arrival_ns_;
@@ -212,15 +231,26 @@ void Component::runFilterStep(std::int64_t release_ns) {
   const double dt = have_previous_window_ ? t - previous_window_time_ : 0.0;
   PosteriorPort& post = posterior_.back();
   pipeline_->filter(motion, dt, published, post);
+  post.head_in_odom = head;
+  filter_health_ = post.filter_health;
+  have_previous_window_ = true;
+  previous_window_time_ = t;
+  previous_head_ = head;
+  if (!allFinite(post)) {
+    // The last resort behind the filter's own checks: never publish it, start the filter over.
+    ++posterior_rejections_;
+    pipeline_->resetFilter();
+    last_exception_.raise(ExceptionCode::e_nonfinite_posterior,
+                          "the posterior of the window at t = %.3f s was not finite: not published, filter reset "
+                          "(it self-initialises from the next active window)",
+                          t);
+    return;
+  }
   post.header.seq = ++filter_steps_;
   post.header.stamp = t;
   post.header.audio_arrival_ns = newest_arrival_ns_;
   post.header.release_ns = release_ns;
-  post.head_in_odom = head;
   posterior_.publish();
-  have_previous_window_ = true;
-  previous_window_time_ = t;
-  previous_head_ = head;
 }
 
 void Component::lockPhase(std::int64_t release_ns) {
@@ -369,6 +399,13 @@ void Component::cycleEnd(std::int64_t) {
   s.windows = windows_;
   s.filter_steps = filter_steps_;
   s.late_chunk_waits = late_chunk_waits_;
+  s.nonfinite_chunks = audio_.nonFiniteChunks();
+  s.nonfinite_samples = audio_.nonFiniteSamples();
+  s.nonfinite_windows = nonfinite_windows_;
+  s.silent_windows = silent_windows_;
+  s.nonfinite_inputs = nonfinite_inputs_;
+  s.posterior_rejections = posterior_rejections_;
+  s.filter = filter_health_;
   s.audio_age = last_audio_ns_ == 0 ? -1.0 : seconds(options_.clock() - last_audio_ns_);
   s.head_pose_known = head_pose_known_;
   s.neck_fault = neck_.fault;

@@ -15,6 +15,7 @@ const char* exceptionName(ExceptionCode code) {
     case ExceptionCode::e_no_tf: return "e_no_tf";
     case ExceptionCode::e_bad_param: return "e_bad_param";
     case ExceptionCode::e_timeout: return "e_timeout";
+    case ExceptionCode::e_nonfinite_posterior: return "e_nonfinite_posterior";
   }
   return "e_unknown";
 }

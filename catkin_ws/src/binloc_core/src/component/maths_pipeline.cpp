@@ -44,6 +44,7 @@ void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
   out.peak_count = std::min(r.peak_azimuth.size(), kMaxPeaks);
   std::copy_n(r.peak_azimuth.begin(), out.peak_count, out.peak_azimuth.begin());
   std::copy_n(r.peak_log_likelihood.begin(), out.peak_count, out.peak_log_likelihood.begin());
+  out.valid = r.valid;
   out.active = r.valid && r.active;
   out.statistic = r.statistic;
   out.threshold = r.threshold;
@@ -60,6 +61,7 @@ void MathsPipeline::filter(const Pose2& head_motion, double dt, const Likelihood
   }
 
   const Mixture& h = filter_.hypotheses();
+  out.filter_health = filter_.health();
   out.initialised = filter_.initialised();
   out.count = std::min(h.size(), kMaxHypotheses);
   for (std::size_t i = 0; i < out.count; ++i) order_[i] = static_cast<int>(i);
@@ -78,6 +80,8 @@ void MathsPipeline::filter(const Pose2& head_motion, double dt, const Likelihood
   }
   out.most_probable = 0;  // heaviest first
   if (!out.initialised) {
+    std::fill_n(out.mean, 2, 0.0);  // the port's buffer still holds an older step's numbers
+    std::fill_n(out.cov, 4, 0.0);
     out.entropy = out.azimuth = out.range = 0.0;
     out.front_back_resolved = false;
     return;

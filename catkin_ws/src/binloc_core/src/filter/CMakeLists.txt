@@ -9,7 +9,8 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_SOURCE_DIR}/test/filter/test_likelihood_mixture.cpp
     ${PROJECT_SOURCE_DIR}/test/filter/test_gm_sr_ukf.cpp
     ${PROJECT_SOURCE_DIR}/test/filter/test_filter_params_yaml.cpp
-    ${PROJECT_SOURCE_DIR}/test/filter/test_synthetic_scenes.cpp)
+    ${PROJECT_SOURCE_DIR}/test/filter/test_synthetic_scenes.cpp
+    ${PROJECT_SOURCE_DIR}/test/filter/test_bad_numbers.cpp)
   target_link_libraries(test_filter binloc_filter binloc_io gtest_main)
   # Its own binary: it replaces the global operator new to count allocations.
   catkin_add_gtest(test_filter_no_alloc ${PROJECT_SOURCE_DIR}/test/filter/test_no_alloc.cpp)

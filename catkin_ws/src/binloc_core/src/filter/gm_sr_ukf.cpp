@@ -45,12 +45,14 @@ void GmSrUkf::initialise(const Mixture& prior) {
   tracks_.clear();
   for (const Hypothesis& h : prior) {
     Eigen::LLT<Eigen::Matrix2d> llt(h.gaussian.cov);
-    if (llt.info() != Eigen::Success || !(h.weight > 0.0))
-      throw std::invalid_argument("GmSrUkf::initialise: weights must be > 0 and covariances positive definite");
     Track t;
     t.log_weight = std::log(h.weight);
     t.g.mean = h.gaussian.mean;
     t.g.sqrt_cov = llt.matrixL();
+    if (llt.info() != Eigen::Success || !(h.weight > 0.0) || !usable(t))
+      throw std::invalid_argument(
+          "GmSrUkf::initialise: weights must be finite and > 0, means finite, covariances positive definite "
+          "and within double range");
     tracks_.push_back(t);
   }
   normaliseLogWeights(tracks_);
@@ -58,7 +60,12 @@ void GmSrUkf::initialise(const Mixture& prior) {
 }
 
 void GmSrUkf::predict(const Pose2& head_motion, double dt) {
-  if (tracks_.empty()) return;
+  if (!keepUsable()) return;
+  if (!std::isfinite(head_motion.x) || !std::isfinite(head_motion.y) || !std::isfinite(head_motion.yaw) ||
+      !std::isfinite(dt)) {
+    ++health_.rejected_motions;  // the motion is unknown: the mixture stays where it was
+    return;
+  }
   const Eigen::Matrix2d rot = head_motion.rotation().transpose();  // R(-dphi)
   const double travelled = std::hypot(head_motion.x, head_motion.y);
   const double sigma_t = std::sqrt(params_.odometry_translation_variance * travelled +
@@ -69,18 +76,38 @@ void GmSrUkf::predict(const Pose2& head_motion, double dt) {
     t.g.sqrt_cov = triangularise(rot * t.g.sqrt_cov);
     // Process noise as rank-one updates: isotropic translation error, and a yaw error that
     // moves the point along its tangent, d s' / d dphi = (y', -x') (linearised at the mean).
+    bool ok = true;
     if (sigma_t > 0.0) {
-      cholUpdate(t.g.sqrt_cov, Eigen::Vector2d(sigma_t, 0.0), 1.0);
-      cholUpdate(t.g.sqrt_cov, Eigen::Vector2d(0.0, sigma_t), 1.0);
+      ok = cholUpdate(t.g.sqrt_cov, Eigen::Vector2d(sigma_t, 0.0), 1.0) &&
+           cholUpdate(t.g.sqrt_cov, Eigen::Vector2d(0.0, sigma_t), 1.0);
     }
-    if (sigma_r > 0.0) cholUpdate(t.g.sqrt_cov, sigma_r * Eigen::Vector2d(t.g.mean.y(), -t.g.mean.x()), 1.0);
+    if (ok && sigma_r > 0.0) ok = cholUpdate(t.g.sqrt_cov, sigma_r * Eigen::Vector2d(t.g.mean.y(), -t.g.mean.x()), 1.0);
+    // An update of a usable factor fails only on overflow; L is then unspecified.
+    if (!ok) t.log_weight = std::numeric_limits<double>::quiet_NaN();
   }
+  keepUsable();
   publish();
 }
 
 void GmSrUkf::update(const LikelihoodMixture& likelihood) {
+  health_.invalid_likelihood_points += static_cast<std::uint64_t>(likelihood.invalid_points);
   if (likelihood.empty()) return;
-  if (tracks_.empty()) {
+  // A component with a non-finite mean or weight, or without a positive finite width, means
+  // the window's likelihood was not approximated: the whole window is skipped, since the rest
+  // of a mixture that lost a component would move its mass to the components left.
+  std::uint64_t rejected = 0;
+  for (const LikelihoodComponent& c : likelihood) {
+    const double r_var = c.sigma * c.sigma;
+    const bool usable_component =
+        std::isfinite(c.mean) && r_var > 0.0 && std::isfinite(r_var) && c.weight > 0.0 && std::isfinite(c.weight);
+    rejected += usable_component ? 0 : 1;
+  }
+  if (rejected > 0) {
+    health_.rejected_components += rejected;
+    ++health_.skipped_updates;
+    return;
+  }
+  if (!keepUsable()) {
     selfInitialise(likelihood);
     return;
   }
@@ -90,23 +117,24 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
       if (candidates_.size() == candidates_.capacity()) break;
       Track t = prior;
       const ScalarUpdate u = sqrtUkfUpdate(t.g, weights_, measurement_, c.mean, c.sigma * c.sigma);
-      if (!u.ok) {
-        ++failed_updates_;
+      if (!u.innovation_ok) {
+        ++health_.failed_innovations;  // no predictive density: the pair says nothing
         continue;
       }
+      if (!u.ok) ++health_.failed_downdates;  // t.g is still the prior: its weight is still right
       t.log_weight = prior.log_weight + std::log(c.weight) + logNormal(u.innovation, u.innovation_var);
       candidates_.push_back(t);
     }
   }
-  if (candidates_.empty()) return;  // every update failed: keep the prediction
   // tracks_ weights are normalised, so the candidates' total is the predicted likelihood.
-  double max_log = -std::numeric_limits<double>::infinity();
-  for (const Track& t : candidates_) max_log = std::max(max_log, t.log_weight);
-  double sum = 0.0;
-  for (const Track& t : candidates_) sum += std::exp(t.log_weight - max_log);
-  last_log_evidence_ = max_log + std::log(sum);
-  normaliseLogWeights(candidates_);
+  double log_evidence = 0.0;
+  if (candidates_.empty() || !normaliseLogWeights(candidates_, &log_evidence)) {
+    ++health_.skipped_updates;  // keep the prediction
+    return;
+  }
+  last_log_evidence_ = log_evidence;
   pruneMergeAndCap();
+  keepUsable();
   publish();
 }
 
@@ -131,18 +159,41 @@ void GmSrUkf::selfInitialise(const LikelihoodMixture& likelihood) {
       tracks_.push_back(t);
     }
   }
-  normaliseLogWeights(tracks_);
+  normaliseLogWeights(tracks_);  // on failure keepUsable() drops the weights that made it fail
+  keepUsable();
   last_log_evidence_ = 0.0;
   publish();
 }
 
-void GmSrUkf::normaliseLogWeights(std::vector<Track>& tracks) {
+bool GmSrUkf::usable(const Track& t) { return std::isfinite(t.log_weight) && isUsable(t.g); }
+
+bool GmSrUkf::keepUsable() {
+  if (tracks_.empty()) return false;
+  const auto bad = std::remove_if(tracks_.begin(), tracks_.end(), [](const Track& t) { return !usable(t); });
+  const std::size_t dropped = static_cast<std::size_t>(tracks_.end() - bad);
+  if (dropped == 0) return true;
+  health_.dropped_hypotheses += dropped;
+  tracks_.erase(bad, tracks_.end());
+  if (tracks_.empty() || !normaliseLogWeights(tracks_)) {
+    ++health_.resets;  // nothing usable left: start again from the next active window
+    reset();
+    return false;
+  }
+  publish();
+  return true;
+}
+
+bool GmSrUkf::normaliseLogWeights(std::vector<Track>& tracks, double* log_total_out) {
   double max_log = -std::numeric_limits<double>::infinity();
   for (const Track& t : tracks) max_log = std::max(max_log, t.log_weight);
+  if (!std::isfinite(max_log)) return false;  // every weight underflowed to zero, or one is +inf
   double sum = 0.0;
   for (const Track& t : tracks) sum += std::exp(t.log_weight - max_log);
   const double log_total = max_log + std::log(sum);
+  if (!std::isfinite(log_total)) return false;  // a NaN weight
   for (Track& t : tracks) t.log_weight -= log_total;
+  if (log_total_out) *log_total_out = log_total;
+  return true;
 }
 
 void GmSrUkf::pruneMergeAndCap() {
@@ -189,15 +240,22 @@ void GmSrUkf::pruneMergeAndCap() {
     merged.log_weight = std::log(total);
     merged.g.mean = mean;
     merged.g.sqrt_cov = std::sqrt(std::exp(lead.log_weight) / total) * lead.g.sqrt_cov;
-    for (int j = i; j < n; ++j) {
+    bool ok = true;
+    for (int j = i; j < n && ok; ++j) {
       const Track& m = candidates_[j];
       if (m.group != i) continue;
       const double s = std::sqrt(std::exp(m.log_weight) / total);
       if (j != i) {
-        cholUpdate(merged.g.sqrt_cov, s * m.g.sqrt_cov.col(0), 1.0);
-        cholUpdate(merged.g.sqrt_cov, s * m.g.sqrt_cov.col(1), 1.0);
+        ok = cholUpdate(merged.g.sqrt_cov, s * m.g.sqrt_cov.col(0), 1.0) &&
+             cholUpdate(merged.g.sqrt_cov, s * m.g.sqrt_cov.col(1), 1.0);
       }
-      cholUpdate(merged.g.sqrt_cov, s * (m.g.mean - mean), 1.0);
+      ok = ok && cholUpdate(merged.g.sqrt_cov, s * (m.g.mean - mean), 1.0);
+    }
+    if (!ok || !usable(merged)) {
+      // The moment match left double range (a rank-one update overflowed): the lead carries
+      // the group's weight alone, the others are lost.
+      health_.dropped_hypotheses += static_cast<std::uint64_t>(members - 1);
+      merged.g = lead.g;
     }
     tracks_.push_back(merged);
   }

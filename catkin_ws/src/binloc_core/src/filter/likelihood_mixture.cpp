@@ -74,6 +74,7 @@ void approximateLikelihood(const std::vector<double>& azimuth, const std::vector
   const double step = azimuth[1] - azimuth[0];
   const bool circular = std::abs(azimuth[n - 1] + step - azimuth[0] - 2.0 * kPi) < 0.5 * std::abs(step);
   const double inv_t = 1.0 / params.temperature;
+  for (double l : log_likelihood) out.invalid_points += std::isnan(l) || l == std::numeric_limits<double>::infinity();
 
   // The heaviest peaks, sorted by decreasing mass, in a fixed array (no allocation).
   std::array<Peak, kCap> best{};
@@ -81,6 +82,7 @@ void approximateLikelihood(const std::vector<double>& azimuth, const std::vector
   for (int i = circular ? 0 : 1; i < (circular ? n : n - 1); ++i) {
     const int im = (i + n - 1) % n, ip = (i + 1) % n;
     const double l0 = log_likelihood[i], lm = log_likelihood[im], lp = log_likelihood[ip];
+    if (!std::isfinite(l0) || !std::isfinite(lm) || !std::isfinite(lp)) continue;  // no parabola through them
     if (!(l0 >= lm && l0 > lp)) continue;  // ">=" on one side counts a two-point plateau once
     Peak peak;
     if (!fitPeak(azimuth[i], angleDiff(azimuth[im], azimuth[i]), angleDiff(azimuth[ip], azimuth[i]), lm * inv_t,
@@ -136,7 +138,7 @@ void approximateLikelihood(const std::vector<double>& azimuth, const std::vector
   double total = 0.0;
   for (int k = 0; k < count; ++k) {
     const double rel = std::exp(comp[k].log_mass - best[0].log_mass);
-    if (rel < params.min_relative_mass) continue;
+    if (!(rel >= params.min_relative_mass)) continue;
     total += rel;
     out.add({comp[k].mean, std::max(comp[k].sigma, params.min_sigma), rel});
   }

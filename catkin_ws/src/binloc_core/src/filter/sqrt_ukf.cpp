@@ -25,7 +25,7 @@ bool cholUpdate(Eigen::Matrix2d& l, Eigen::Vector2d v, double sign) {
   // The classic column-by-column rank-one update/downdate of a lower Cholesky factor.
   for (int k = 0; k < 2; ++k) {
     const double d2 = l(k, k) * l(k, k) + sign * v(k) * v(k);
-    if (!(d2 > 0.0) || !(l(k, k) > 0.0)) return false;
+    if (!(d2 > 0.0) || !std::isfinite(d2) || !(l(k, k) > 0.0)) return false;
     const double r = std::sqrt(d2);
     const double c = r / l(k, k), s = v(k) / l(k, k);
     l(k, k) = r;
@@ -34,7 +34,14 @@ bool cholUpdate(Eigen::Matrix2d& l, Eigen::Vector2d v, double sign) {
       v(i) = c * v(i) - s * l(i, k);
     }
   }
-  return true;
+  return l.allFinite();
+}
+
+bool isUsable(const SqrtGaussian2& g) {
+  const Eigen::Matrix2d& l = g.sqrt_cov;
+  if (!g.mean.allFinite() || !l.allFinite() || !(l(0, 0) > 0.0) || !(l(1, 1) > 0.0) || l(0, 1) != 0.0) return false;
+  const double det = l(0, 0) * l(1, 1);  // sqrt(det P)
+  return std::isnormal(det * det) && g.covariance().allFinite();
 }
 
 UnscentedWeights UnscentedWeights::make(double alpha, double beta, double kappa) {
@@ -80,16 +87,18 @@ ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, Measurem
   }
   const double dz0 = zs(0) - out.predicted;
   s2 += w.cov0 * dz0 * dz0;
-  if (!(s2 > 0.0)) return out;
   out.innovation_var = s2;
   out.innovation = angleDiff(z, out.predicted);
+  out.innovation_ok = s2 > 0.0 && std::isfinite(s2) && std::isfinite(out.predicted) && std::isfinite(out.innovation);
+  if (!out.innovation_ok) return out;
 
   const Eigen::Vector2d gain = pxz / s2;
-  Eigen::Matrix2d l = g.sqrt_cov;
+  SqrtGaussian2 posterior = g;
   // P+ = P - K S K^T: downdate L by the single column K sqrt(S).
-  if (!cholUpdate(l, gain * std::sqrt(s2), -1.0)) return out;
-  g.mean += gain * out.innovation;
-  g.sqrt_cov = l;
+  if (!cholUpdate(posterior.sqrt_cov, gain * std::sqrt(s2), -1.0)) return out;
+  posterior.mean += gain * out.innovation;
+  if (!isUsable(posterior)) return out;
+  g = posterior;
   out.ok = true;
   return out;
 }

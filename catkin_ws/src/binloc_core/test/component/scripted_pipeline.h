@@ -1,7 +1,9 @@
 #pragma once
 // A pipeline whose maths is scripted, so that the component's logic (codels, exceptions, the
 // head motion it passes on) is tested exactly and fast. Its calls are recorded in a Script.
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,7 @@ struct Script {
   double entropy_start = 3.0, entropy_step = 0.1;  // entropy of filter step k: start - step k
   std::vector<Pose2> motions;                      // head motions the filter was given
   std::vector<double> dts;
+  std::vector<int> nan_posterior_at;               // filter steps (1-based) whose entropy is NaN
   int estimates = 0, filter_resets = 0, control_resets = 0, controls = 0;
   std::string strategy;
   double last_neck_angle = 0.0;
@@ -35,7 +38,14 @@ class ScriptedPipeline : public Pipeline {
     out.azimuth[0] = -1.0, out.azimuth[1] = 0.0, out.azimuth[2] = 1.0;
     out.log_likelihood[0] = -1.0, out.log_likelihood[1] = 0.0, out.log_likelihood[2] = -1.0;
     out.best_azimuth = interleaved[0];  // lets a test see which samples were analysed
-    out.active = true;
+    // As stage 1: a window holding a non-finite sample, or only zeros, is not analysed.
+    bool finite = true, silent = true;
+    for (std::size_t i = 0; i < 2 * kWindow; ++i) {
+      finite = finite && std::isfinite(interleaved[i]);
+      silent = silent && interleaved[i] == 0.0f;
+    }
+    out.valid = finite && !silent;
+    out.active = out.valid;
   }
   void filter(const Pose2& head_motion, double dt, const LikelihoodPort&, PosteriorPort& out) override {
     s_.motions.push_back(head_motion);
@@ -46,6 +56,9 @@ class ScriptedPipeline : public Pipeline {
     out.hypotheses[0].weight = 1.0;
     out.mean[0] = 1.0;
     out.mean[1] = 0.0;
+    // A scripted numerical blow-up at the filter steps listed.
+    for (int k : s_.nan_posterior_at)
+      if (k == static_cast<int>(s_.motions.size())) out.entropy = std::numeric_limits<double>::quiet_NaN();
   }
   void resetFilter() override { ++s_.filter_resets; }
   void selectStrategy(const char* name) override { s_.strategy = name; }

@@ -9,8 +9,10 @@
 #include <random>
 #include <vector>
 
+#include "binloc/common/angles.h"
 #include "binloc/common/pose2.h"
 #include "binloc/filter/gm_sr_ukf.h"
+#include "binloc/filter/likelihood_mixture.h"
 
 namespace binloc {
 namespace scene {
@@ -31,6 +33,7 @@ struct Outcome {
   double mean_nees = 0.0;          // of the moment-matched Gaussian, over the last nees_window seconds
   int hypotheses = 0;
   bool initialised = false;
+  FilterHealth health;             // the numerical faults the filter met
 };
 
 /// One analysis window (t0, t1] and the true source position in the head frame at its start,
@@ -40,12 +43,16 @@ struct Window {
   Eigen::Vector2d start, centre, end;
 };
 using Measure = std::function<LikelihoodMixture(const Window&)>;
+/// Fault injection: called at step k (1-based) with the filter, the head motion and the
+/// likelihood it is about to be given, which it may corrupt.
+using Fault = std::function<void(int k, GmSrUkf& filter, Pose2& motion, LikelihoodMixture& likelihood)>;
 
 /// What the filter says at one time, against the truth.
 inline Outcome measureOutcome(const GmSrUkf& filter, const Eigen::Vector2d& truth, double nees_sum, int nees_count) {
   Outcome out;
   out.true_range = truth.norm();
   out.initialised = filter.initialised();
+  out.health = filter.health();
   if (!out.initialised) return out;
   out.mean_nees = nees_sum / std::max(nees_count, 1);
   out.hypotheses = static_cast<int>(filter.hypotheses().size());
@@ -59,9 +66,11 @@ inline Outcome measureOutcome(const GmSrUkf& filter, const Eigen::Vector2d& trut
 /// Runs the scene and reports the outcome at each checkpoint time (ascending; default: the
 /// end), the NEES averaged over the nees_window seconds before each. With `odometry_rng`, the
 /// filter is given the head motion with the odometry error its process model assumes
-/// (variances per metre / radian of params), the truth moving exactly.
+/// (variances per metre / radian of params), the truth moving exactly. With `fault`, each
+/// step's inputs pass through it first.
 inline std::vector<Outcome> runCheckpoints(const Scene& sc, const FilterParams& params, const Measure& measure,
-                                           std::vector<double> checkpoints, std::mt19937* odometry_rng = nullptr) {
+                                           std::vector<double> checkpoints, std::mt19937* odometry_rng = nullptr,
+                                           const Fault& fault = nullptr) {
   GmSrUkf filter(params);
   std::vector<Outcome> outcomes;
   const int steps = static_cast<int>(std::lround(sc.duration / kStep));
@@ -82,8 +91,10 @@ inline std::vector<Outcome> runCheckpoints(const Scene& sc, const FilterParams& 
       motion = Pose2{motion.x + sigma_t * n01(*odometry_rng), motion.y + sigma_t * n01(*odometry_rng),
                      motion.yaw + sigma_r * n01(*odometry_rng)};
     }
+    LikelihoodMixture likelihood = measure(w);
+    if (fault) fault(k, filter, motion, likelihood);
     filter.predict(motion, kStep);
-    filter.update(measure(w));
+    filter.update(likelihood);
     previous = pose;
     if (k > stepOf(checkpoints[next] - sc.nees_window) && filter.initialised()) {
       const Gaussian2 g = filter.momentMatched();
@@ -102,8 +113,27 @@ inline std::vector<Outcome> runCheckpoints(const Scene& sc, const FilterParams& 
 }
 
 inline Outcome run(const Scene& sc, const FilterParams& params, const Measure& measure,
-                   std::mt19937* odometry_rng = nullptr) {
-  return runCheckpoints(sc, params, measure, {sc.duration}, odometry_rng).back();
+                   std::mt19937* odometry_rng = nullptr, const Fault& fault = nullptr) {
+  return runCheckpoints(sc, params, measure, {sc.duration}, odometry_rng, fault).back();
+}
+
+/// The synthetic measurement: the exact model the filter assumes, a bump at the noisy true
+/// azimuth z and an equal one at its front/back mirror, log( N(theta; z, s^2) +
+/// N(theta; mirror(z), s^2) ) on a 1-degree grid, z = true + N(0, s^2), s = 3 deg.
+inline Measure syntheticMeasure(std::mt19937& rng) {
+  return [&rng](const Window& w) {
+    const double sigma = deg2rad(3.0);  // per-window azimuth noise, and the likelihood's width
+    std::normal_distribution<double> noise(0.0, sigma);
+    const double z = wrapAngle(std::atan2(w.centre.y(), w.centre.x()) + noise(rng));
+    std::vector<double> grid, ll;
+    for (int d = -180; d < 180; ++d) {
+      const double t = deg2rad(d);
+      const double a = angleDiff(t, z), b = angleDiff(t, frontBackMirror(z));
+      grid.push_back(t);
+      ll.push_back(std::log(std::exp(-0.5 * a * a / (sigma * sigma)) + std::exp(-0.5 * b * b / (sigma * sigma))));
+    }
+    return approximateLikelihood(grid, ll, LikelihoodMixtureParams{});
+  };
 }
 
 // Head trajectories of the scene tests.

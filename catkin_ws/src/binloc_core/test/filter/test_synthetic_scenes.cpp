@@ -14,30 +14,13 @@ using namespace binloc;
 namespace {
 
 constexpr int kSeeds = 50;
-const double kSigma = deg2rad(3.0);  // per-window azimuth noise, and the likelihood's width
-
-// log( N(theta; z, s^2) + N(theta; mirror(z), s^2) ) on a 1-degree grid, z = true + noise.
-scene::Measure syntheticMeasure(std::mt19937& rng) {
-  return [&rng](const scene::Window& w) {
-    std::normal_distribution<double> noise(0.0, kSigma);
-    const double z = wrapAngle(std::atan2(w.centre.y(), w.centre.x()) + noise(rng));
-    std::vector<double> grid, ll;
-    for (int d = -180; d < 180; ++d) {
-      const double t = deg2rad(d);
-      const double a = angleDiff(t, z), b = angleDiff(t, frontBackMirror(z));
-      grid.push_back(t);
-      ll.push_back(std::log(std::exp(-0.5 * a * a / (kSigma * kSigma)) + std::exp(-0.5 * b * b / (kSigma * kSigma))));
-    }
-    return approximateLikelihood(grid, ll, LikelihoodMixtureParams{});
-  };
-}
 
 // Every seed draws its own measurement noise and odometry error.
 template <class Check>
 void runSeeds(const scene::Scene& sc, Check check) {
   for (int seed = 0; seed < kSeeds; ++seed) {
     std::mt19937 rng(1000 + seed), odometry_rng(5000 + seed);
-    const scene::Outcome o = scene::run(sc, FilterParams{}, syntheticMeasure(rng), &odometry_rng);
+    const scene::Outcome o = scene::run(sc, FilterParams{}, scene::syntheticMeasure(rng), &odometry_rng);
     ASSERT_TRUE(o.initialised);
     check(o);
   }

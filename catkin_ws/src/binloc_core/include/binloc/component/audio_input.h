@@ -2,7 +2,8 @@
 // The audio in port of the component: fixed-size chunk slots handed from the ROS callback to
 // the periodic path, and the accumulator that turns the chunk stream into analysis windows
 // while checking its continuity (a jump of first_sample_index or a rise of the xrun count is
-// a lost-samples event, e_audio_gap).
+// a lost-samples event, e_audio_gap) and its numbers (NaN or Inf samples are counted, kept
+// as they are, and mark the windows holding them, which stage 1 then refuses to analyse).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -43,11 +44,17 @@ class AudioAccumulator {
   /// time of its centre sample (s, on the stamps' clock).
   double takeWindow(float* out);
 
+  /// Whether the window of the last takeWindow() holds a non-finite sample.
+  bool lastWindowNonFinite() const { return last_window_nonfinite_; }
+
   std::size_t windowFrames() const { return window_frames_; }
   double sampleRate() const { return sample_rate_; }
   /// CLOCK_MONOTONIC arrival of the newest chunk (0 before the first).
   std::int64_t lastArrivalNs() const { return last_arrival_ns_; }
   std::uint64_t gaps() const { return gaps_; }
+  /// Chunks that held at least one NaN or Inf sample, and those samples.
+  std::uint64_t nonFiniteChunks() const { return nonfinite_chunks_; }
+  std::uint64_t nonFiniteSamples() const { return nonfinite_samples_; }
 
  private:
   const double sample_rate_;
@@ -63,6 +70,9 @@ class AudioAccumulator {
   std::uint64_t ref_index_ = 0;
   std::int64_t last_arrival_ns_ = 0;
   std::uint64_t gaps_ = 0;
+  std::uint64_t nonfinite_end_ = 0;   // sample index just after the newest non-finite frame (0: none)
+  bool last_window_nonfinite_ = false;
+  std::uint64_t nonfinite_chunks_ = 0, nonfinite_samples_ = 0;
 };
 
 }  // namespace component

@@ -8,6 +8,8 @@
 // services (called from any non-real-time thread; bounded, lock-free hand-off to the tasks):
 //   Localize (activity), Stop and Reset (functions), the attributes (validated first);
 // and named exceptions (exception.h) that end a Localize instance.
+// Bad numbers (NaN/Inf audio, silent windows, non-finite poses, a filter fault) are detected,
+// counted in the state port and skipped; a non-finite posterior is never published.
 // Nothing in the periodic path allocates or blocks once the first windows have run: the audio
 // slots, pose samples, ports and the pipeline's storage are all allocated up front.
 #include <semaphore.h>
@@ -154,6 +156,8 @@ class Component : private ActivityCodels {
   std::int64_t newest_arrival_ns_ = 0, newest_chunk_period_ns_ = 0;
   std::int64_t last_audio_ns_ = 0;
   std::uint64_t windows_ = 0, filter_steps_ = 0, tf_misses_ = 0, late_chunk_waits_ = 0;
+  std::uint64_t nonfinite_windows_ = 0, silent_windows_ = 0, nonfinite_inputs_ = 0, posterior_rejections_ = 0;
+  FilterHealth filter_health_;
   Exception last_gap_, last_tf_miss_, last_exception_;
   bool head_pose_known_ = false;
   NeckInput neck_;

@@ -15,6 +15,8 @@ enum class ExceptionCode : unsigned char {
   e_no_tf,       // the head pose (odom -> head) is unknown at the audio timestamps
   e_bad_param,   // an attribute or goal value was refused by its validate step
   e_timeout,     // an activity ran out of the time its goal allowed
+  e_nonfinite_posterior,  // the filter produced a non-finite posterior: not published, filter
+                          // reset; reported (state port), a running Localize goes on
 };
 
 /// The GenoM name of a code ("e_no_audio", ...; "" for none).

@@ -10,6 +10,7 @@
 #include "binloc/common/pose2.h"
 #include "binloc/component/exception.h"
 #include "binloc/component/task_stats.h"
+#include "binloc/filter/filter_health.h"
 
 namespace binloc {
 namespace component {
@@ -34,6 +35,7 @@ struct LikelihoodPort {
   double best_azimuth = 0.0;
   std::size_t peak_count = 0;
   std::array<double, kMaxPeaks> peak_azimuth{}, peak_log_likelihood{};
+  bool valid = false;   // stage 1 analysed the window (false: non-finite samples or digital silence)
   bool active = false;
   double statistic = 0.0, threshold = 0.0, noise_variance = 0.0;
 };
@@ -56,7 +58,12 @@ struct PosteriorPort {
   std::size_t most_probable = 0;
   bool front_back_resolved = false;
   Pose2 head_in_odom;  // head pose at the window time
+  FilterHealth filter_health;  // the filter's numerical faults so far (not part of the message)
 };
+
+/// Whether every number of `port` that is published (hypotheses, moment-matched mean and
+/// covariance, entropy, azimuth, range, head pose) is finite.
+bool allFinite(const PosteriorPort& port);
 
 /// Stage 3 output (the base twist for /cmd_vel and the neck velocity for neck/command).
 struct CommandPort {
@@ -81,6 +88,13 @@ struct StatePort {
   Exception last_exception;             // the last exception raised by any service
   std::uint64_t audio_gaps = 0, audio_dropped_chunks = 0, windows = 0, filter_steps = 0;
   std::uint64_t late_chunk_waits = 0;   // filter runs that waited (bounded) for an overdue chunk
+  // Bad numbers, each detected, counted and skipped (issue 11):
+  std::uint64_t nonfinite_chunks = 0, nonfinite_samples = 0;  // audio chunks holding NaN/Inf samples
+  std::uint64_t nonfinite_windows = 0;  // windows stage 1 refused: they held non-finite samples
+  std::uint64_t silent_windows = 0;     // windows stage 1 refused: digital silence (zero energy)
+  std::uint64_t nonfinite_inputs = 0;   // head poses or neck positions that were not finite: ignored
+  std::uint64_t posterior_rejections = 0;  // non-finite posteriors: not published, filter reset
+  FilterHealth filter;                  // the filter's own numerical faults
   double audio_age = 0.0;               // s since the newest chunk arrived (-1: none yet)
   bool head_pose_known = false;
   bool neck_fault = false;

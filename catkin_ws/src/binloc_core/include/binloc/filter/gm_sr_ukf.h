@@ -9,11 +9,18 @@
 //            update and the weight w_i c_j N(mu_j; theta_hat_ij, S_ij + sigma_j^2); then prune,
 //            merge, and keep the heaviest.
 //   The first non-empty update self-initialises the mixture along each peak's bearing.
+// Bad numbers never poison it (issue 11): a likelihood with a non-finite or zero-width
+// component, a non-finite head motion, a pair update whose innovation is undefined or whose
+// covariance downdate fails, and a hypothesis whose numbers became non-finite or singular are
+// each detected, skipped (the window or the prior kept, or the hypothesis dropped) and counted
+// in health(); the mixture stays finite and normalised, and if nothing usable is left the
+// filter starts over.
 // predict() and update() do not allocate: all storage is reserved at construction.
 #include <vector>
 
 #include "binloc/common/gaussian_mixture.h"
 #include "binloc/common/pose2.h"
+#include "binloc/filter/filter_health.h"
 #include "binloc/filter/filter_params.h"
 #include "binloc/filter/likelihood_mixture.h"
 #include "binloc/filter/sqrt_ukf.h"
@@ -32,7 +39,8 @@ class GmSrUkf {
   void predict(const Pose2& head_motion, double dt);
   /// Assimilates one active window. An empty mixture (no curved peak) changes nothing.
   void update(const LikelihoodMixture& likelihood);
-  /// Starts from a given prior instead of self-initialising (covariances must be positive definite).
+  /// Starts from a given prior instead of self-initialising. Throws std::invalid_argument
+  /// unless every weight is finite and > 0 and every covariance positive definite and in range.
   void initialise(const Mixture& prior);
   void reset();
 
@@ -48,11 +56,12 @@ class GmSrUkf {
   double entropy() const;
   /// log of the last update's predicted likelihood sum_ij w_i c_j N(...) (0 for a self-initialisation).
   double lastLogEvidence() const { return last_log_evidence_; }
-  /// (hypothesis, component) updates skipped because a covariance downdate failed (numerics).
-  long failedUpdates() const { return failed_updates_; }
+  /// The numerical faults met since construction, by cause (reset() keeps the counts).
+  const FilterHealth& health() const { return health_; }
   const FilterParams& params() const { return params_; }
 
  private:
+  friend struct GmSrUkfFaultInjection;  // test/filter: corrupts hypotheses in place
   struct Track {
     double log_weight = 0.0;
     SqrtGaussian2 g;
@@ -60,7 +69,13 @@ class GmSrUkf {
   };
 
   void selfInitialise(const LikelihoodMixture& likelihood);
-  void normaliseLogWeights(std::vector<Track>& tracks);
+  static bool usable(const Track& t);
+  /// Drops the hypotheses that are not usable (counted); resets the filter when none is left.
+  /// Returns whether the filter is (still) initialised.
+  bool keepUsable();
+  /// Normalises the weights in the log domain; false (weights untouched) when they cannot be:
+  /// all zero (-inf), one +inf, or one NaN. `log_total` receives the log of their sum.
+  static bool normaliseLogWeights(std::vector<Track>& tracks, double* log_total = nullptr);
   void pruneMergeAndCap();
   void publish();
 
@@ -71,7 +86,7 @@ class GmSrUkf {
   std::vector<Track> candidates_;  // scratch: updated pairs before pruning and merging
   Mixture mixture_;                // tracks_ with explicit covariances, for the callers
   double last_log_evidence_ = 0.0;
-  long failed_updates_ = 0;
+  FilterHealth health_;
 };
 
 }  // namespace binloc

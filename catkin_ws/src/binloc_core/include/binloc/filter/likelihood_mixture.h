@@ -18,11 +18,18 @@ struct LikelihoodMixture {
   static constexpr int kCapacity = 8;
   std::array<LikelihoodComponent, kCapacity> components{};
   int count = 0;
+  /// Grid points whose log-likelihood was NaN or +inf, skipped by approximateLikelihood (a
+  /// well-behaved stage 1 never gives any; GmSrUkf::update counts them in its health). -inf,
+  /// a zero likelihood, is a legitimate value and not counted.
+  int invalid_points = 0;
 
   bool empty() const { return count == 0; }
   const LikelihoodComponent* begin() const { return components.data(); }
   const LikelihoodComponent* end() const { return components.data() + count; }
-  void clear() { count = 0; }
+  void clear() {
+    count = 0;
+    invalid_points = 0;
+  }
   /// Appends a component; returns false (and ignores it) when full.
   bool add(const LikelihoodComponent& c);
 };
@@ -63,7 +70,8 @@ struct LikelihoodMixtureParams {
 /// (sigma^2 = -1 / L''), the weight the Laplace mass exp(L_peak) sqrt(2 pi) sigma, front/back
 /// pairs formed as pinna_trust says. The heaviest max_components are kept (a pair whole),
 /// weights normalised. A likelihood without a curved peak
-/// (flat) gives an empty mixture: no information.
+/// (flat) gives an empty mixture: no information. Non-finite log-likelihood values never form
+/// or shape a peak, so every component is finite; NaN and +inf are counted in out.invalid_points.
 void approximateLikelihood(const std::vector<double>& azimuth, const std::vector<double>& log_likelihood,
                            const LikelihoodMixtureParams& params, LikelihoodMixture& out);
 

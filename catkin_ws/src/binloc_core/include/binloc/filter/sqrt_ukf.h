@@ -21,8 +21,15 @@ struct SqrtGaussian2 {
 Eigen::Matrix2d triangularise(const Eigen::Matrix2d& a);
 
 /// Rank-one Cholesky update in place: L L^T <- L L^T + sign * v v^T (sign = +1 or -1).
-/// Returns false (L unspecified) when a downdate would lose positive definiteness.
+/// Returns false (L unspecified) when a downdate would lose positive definiteness, when L is
+/// singular (a zero diagonal: the column-wise recurrence divides by it) or when a number is
+/// not finite.
 bool cholUpdate(Eigen::Matrix2d& sqrt_cov, Eigen::Vector2d v, double sign);
+
+/// A square-root Gaussian the filter can use: finite mean and factor, a positive diagonal, and
+/// a covariance whose entries and determinant are finite and non-zero in double precision (so
+/// that its entropy, its Mahalanobis metric and its sigma points are all finite).
+bool isUsable(const SqrtGaussian2& g);
 
 /// Scaled unscented transform weights for a 2-D state (Julier; van der Merwe's alpha/beta/kappa):
 /// lambda = alpha^2 (n + kappa) - n, sigma points m and m +- gamma L_i with gamma = sqrt(n + lambda).
@@ -61,14 +68,20 @@ struct ScalarUpdate {
   double predicted = 0.0;        ///< z_hat, the predicted measurement (unwrapped near h(mean))
   double innovation = 0.0;       ///< wrap(z - z_hat)
   double innovation_var = 0.0;   ///< S = P_zz + R
-  bool ok = false;               ///< false when the covariance downdate failed (g untouched then)
+  /// predicted, innovation and innovation_var are finite and S > 0: the predictive density
+  /// N(innovation; 0, S) of the measurement is defined (false: a non-finite z, r_var or
+  /// measurement image; nothing else is then meaningful).
+  bool innovation_ok = false;
+  bool ok = false;               ///< g was updated; false (g untouched) when innovation_ok is
+                                 ///< false or the covariance downdate failed
 };
 
 /// Square-root UKF update of g with the scalar angular measurement z ~ N(h(s), r_var).
 /// Sigma-point images are unwrapped relative to h(mean) and the innovation is wrapped to
 /// (-pi, pi], so the measurement may be an azimuth anywhere on the circle; for a function whose
 /// values stay within pi of each other the wrapping is the identity.
-/// On success g is the posterior: mean + K nu, and L downdated by the column K sqrt(S).
+/// On success g is the posterior: mean + K nu, and L downdated by the column K sqrt(S); a
+/// posterior that would not be isUsable() counts as a failed downdate.
 ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, MeasurementFunction h, double z,
                            double r_var);
 
