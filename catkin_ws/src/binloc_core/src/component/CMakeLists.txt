@@ -29,4 +29,7 @@ if(CATKIN_ENABLE_TESTING)
   # Its own binary: it replaces malloc and the global operator new to count allocations.
   catkin_add_gtest(test_component_no_alloc ${component_test_dir}/test_no_alloc.cpp)
   target_link_libraries(test_component_no_alloc binloc_component binloc_render gtest_main)
+  # The component with the real stages on rendered audio holding NaN, Inf and silence.
+  catkin_add_gtest(test_component_rendered ${component_test_dir}/test_bad_numbers_rendered.cpp)
+  target_link_libraries(test_component_rendered binloc_component binloc_render gtest_main)
 endif()

@@ -7,7 +7,9 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <algorithm>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <new>
 #include <vector>
@@ -15,8 +17,7 @@
 #include "binloc/common/angles.h"
 #include "binloc/component/component.h"
 #include "binloc/component/maths_pipeline.h"
-#include "binloc/render/binaural_renderer.h"
-#include "binloc/render/signal_source.h"
+#include "rendered_feed.h"
 
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
@@ -58,52 +59,22 @@ using namespace binloc;
 using namespace binloc::component;
 
 namespace {
-constexpr double kRate = 44100.0;
-constexpr int kChunk = 441;
-
 class NoAllocation : public ::testing::Test {
  protected:
-  NoAllocation() : hrtf_(HrtfSet::load(kDefaultSofaPath, 1.0, kRate)) {
+  NoAllocation()
+      : hrtf_(HrtfSet::load(kDefaultSofaPath, 1.0, RenderedFeed::kRate)),
+        // The head turns at 0.8 rad/s about its centre; the source is fixed at (1.5, 1.0) in odom.
+        feed_(hrtf_, Eigen::Vector2d(1.5, 1.0), [](double t) { return Pose2{0.0, 0.0, wrapAngle(0.8 * t)}; }) {
     MathsConfig config;
-    config.sample_rate = kRate;
+    config.sample_rate = RenderedFeed::kRate;
     Attributes attributes;
     attributes.phase_lock = false;  // the releases are driven by the test
     component_ = std::make_unique<Component>(std::make_unique<MathsPipeline>(config), attributes);
-    renderer_ = std::make_unique<BinauralRenderer>(hrtf_, kRate, std::make_unique<BandNoiseSource>(kRate, 1000.0, 1000.0, 3));
-    samples_.resize(2 * kChunk);
   }
 
-  // The head turns at 0.8 rad/s about its centre; the source is fixed at (1.5, 1.0) in odom.
-  Pose2 head(double t) const { return {0.0, 0.0, wrapAngle(0.8 * t)}; }
-
-  // One 50 ms cycle: five 10 ms chunks handed in as the ROS callback does, then the executive.
-  void cycle() {
-    const Eigen::Vector2d source(1.5, 1.0);
-    for (int c = 0; c < 5; ++c) {
-      const double t0 = static_cast<double>(index_) / kRate, t1 = t0 + kChunk / kRate;
-      renderer_->render(head(t0).inverseTransform(source), head(t1).inverseTransform(source), samples_.data(), kChunk);
-      AudioChunk* slot = component_->beginAudio();
-      ASSERT_NE(slot, nullptr);
-      slot->stamp = t0;
-      slot->arrival_ns = monotonicNowNs();
-      slot->first_sample_index = index_;
-      slot->xrun_count = 0;
-      slot->frames = kChunk;
-      std::memcpy(slot->samples, samples_.data(), samples_.size() * sizeof(float));
-      component_->commitAudio();
-      component_->pushPose({t0, head(t0)});
-      index_ += kChunk;
-    }
-    release_ = component_->executive().runCycle(release_);
-    // The ROS side's reads of the ports.
-    component_->likelihoodPort().fetch();
-    component_->posteriorPort().fetch();
-    component_->commandPort().fetch();
-    component_->statePort().fetch();
-    ActivityEvent event;
-    while (component_->nextEvent(event)) {
-    }
-  }
+  // One 50 ms cycle: five 10 ms chunks handed in as the ROS callback does, the executive, and
+  // the ROS side's reads of the ports.
+  void cycle() { feed_.cycle(*component_, shape_); }
 
   // Starts a Localize goal that never succeeds and warms up for 2 s (self-initialisation,
   // every capacity reached).
@@ -138,11 +109,9 @@ class NoAllocation : public ::testing::Test {
   }
 
   HrtfSet hrtf_;
+  RenderedFeed feed_;
+  RenderedFeed::Shape shape_;  // bad numbers injected into the chunks
   std::unique_ptr<Component> component_;
-  std::unique_ptr<BinauralRenderer> renderer_;
-  std::vector<float> samples_;
-  std::uint64_t index_ = 0;
-  std::int64_t release_ = 0;
 };
 }  // namespace
 
@@ -164,6 +133,19 @@ TEST_F(NoAllocation, InformationStrategiesAllocateNothingAfterWarmUp) {
   EXPECT_EQ(countedCycles(40), 0) << g_mallocs << " mallocs, " << g_news << " operator new";
   switchStrategy("info_horizon");
   EXPECT_EQ(countedCycles(40), 0) << g_mallocs << " mallocs, " << g_news << " operator new";
+}
+
+TEST_F(NoAllocation, SkippingBadNumbersAllocatesNothing) {
+  startLocalize("rotation");
+  shape_ = [](std::uint64_t chunk, float* x, int frames) {
+    if (chunk % 7 == 3) x[5] = std::numeric_limits<float>::quiet_NaN();
+    if (chunk % 11 == 5) x[0] = std::numeric_limits<float>::infinity();
+    if (chunk % 60 < 10) std::fill(x, x + 2 * frames, 0.0f);
+  };
+  EXPECT_EQ(countedCycles(40), 0) << g_mallocs << " mallocs, " << g_news << " operator new";
+  const StatePort& s = component_->statePort().front();
+  EXPECT_GT(s.nonfinite_windows, 10u);
+  EXPECT_GE(s.silent_windows, 2u);
 }
 
 TEST_F(NoAllocation, TheHookCountsAllocations) {
