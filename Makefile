@@ -3,7 +3,7 @@
 #               print the final estimate against the ground truth
 #   make test   install, build, run every test (gtest, rostest, Python); non-zero on any failure
 SHELL := /bin/bash
-.PHONY: all deps build test demo bench fuzz clean
+.PHONY: all deps build test demo bench fuzz soak clean
 
 all: build
 
@@ -25,6 +25,10 @@ bench: build
 # libFuzzer + ASan/UBSan on every input path, FUZZ_SECONDS (600) per harness.
 fuzz: deps
 	@scripts/fuzz.sh
+
+# sim.launch for SOAK_S (3600) s with faults injected on a schedule; report in out/soak/.
+soak: build
+	@scripts/soak.sh
 
 clean:
 	rm -rf catkin_ws/build catkin_ws/devel build

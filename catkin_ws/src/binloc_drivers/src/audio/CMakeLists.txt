@@ -71,7 +71,8 @@ if(CATKIN_ENABLE_TESTING)
     EXCLUDE_FROM_ALL)
   target_link_libraries(audio_capture_rostest binloc_audio ${catkin_LIBRARIES})
   add_dependencies(audio_capture_rostest ${catkin_EXPORTED_TARGETS})
-  foreach(test capture_rate capture_fake_s16 capture_fake_s32 capture_fake_float capture_errors fake_audio_chain)
+  foreach(test capture_rate capture_fake_s16 capture_fake_s32 capture_fake_float capture_errors fake_audio_chain
+      fake_audio_faults)
     add_rostest(${PROJECT_SOURCE_DIR}/test/audio/${test}.test
       DEPENDENCIES audio_capture_rostest binloc_audio_nodelets binloc_fake_audio_feeder asound_module_pcm_binloc_fake)
   endforeach()

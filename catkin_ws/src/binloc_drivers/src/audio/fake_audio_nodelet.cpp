@@ -17,7 +17,9 @@
 // (2), seed (1), snr_db (20), lead_ms (50: how far the renderer runs ahead of the card; more
 // survives longer stalls of this thread, the ground truth is extrapolated over it), source_x,
 // source_y (1, 1).
-// Service ~stall (std_srvs/Trigger): freezes the card's clock for stall_s (0.3 s) -> one overrun.
+// Services (std_srvs/Trigger): ~stall freezes the card's clock for stall_s (0.3 s) -> one overrun;
+// ~unplug removes the card for unplug_s (0.5 s), as a USB card pulled out and plugged back: the
+// capture's open PCM reports -ENODEV, then a new card (a new clock) appears under the same name.
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/PointStamped.h>
 #include <nodelet/nodelet.h>
@@ -80,6 +82,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
     pnh.param("snr_db", rp.snr_db, 20.0);
     pnh.param("lead_ms", lead_ms_, 50.0);
     pnh.param("stall_s", stall_s_, 0.3);
+    pnh.param("unplug_s", unplug_s_, 0.5);
     pnh.param("source_x", sx, 1.0);
     pnh.param("source_y", sy, 1.0);
     static_source_ = Eigen::Vector2d(sx, sy);
@@ -90,6 +93,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
         throw std::invalid_argument("format '" + format + "' is not one of " + audio::supportedFormatNames());
       }
       if (!(lead_ms_ >= 5.0 && lead_ms_ <= 500.0)) throw std::invalid_argument("lead_ms must be in [5, 500]");
+      if (!(unplug_s_ >= 0.0 && unplug_s_ <= 60.0)) throw std::invalid_argument("unplug_s must be in [0, 60]");
       hrtf_ = std::make_unique<binloc::HrtfSet>(binloc::HrtfSet::load(hrtf_path, 1.0, rate));
       std::unique_ptr<binloc::SignalSource> source;
       if (signal == "band") {
@@ -101,7 +105,8 @@ class FakeAudioNodelet : public nodelet::Nodelet {
       }
       if (duty < 1.0) source = std::make_unique<binloc::IntermittentSource>(std::move(source), rate, period, duty);
       renderer_ = std::make_unique<binloc::BinauralRenderer>(*hrtf_, rate, std::move(source), rp);
-      device_ = std::make_unique<FakeAudioDevice>(config);
+      config_ = config;
+      device_ = std::make_unique<FakeAudioDevice>(config_);
     } catch (const std::exception& e) {
       NODELET_FATAL("FakeAudioNodelet: %s; no fake sound card", e.what());
       return;
@@ -111,6 +116,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
     converted_.resize(device_->capacityFrames() * device_->frameBytes());
     sub_ = getNodeHandle().subscribe("source_in_head", 10, &FakeAudioNodelet::onSource, this);
     stall_srv_ = pnh.advertiseService("stall", &FakeAudioNodelet::onStall, this);
+    unplug_srv_ = pnh.advertiseService("unplug", &FakeAudioNodelet::onUnplug, this);
     updater_ = std::make_unique<diagnostic_updater::Updater>(getNodeHandle(), pnh, getName());
     updater_->setHardwareID("fake sound card " + config.shm_name);
     updater_->add("fake sound card", this, &FakeAudioNodelet::diagnose);
@@ -134,10 +140,43 @@ class FakeAudioNodelet : public nodelet::Nodelet {
   }
 
   bool onStall(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(device_mutex_);
+    if (!device_) {
+      res.message = "the card is unplugged";
+      return true;
+    }
     device_->stall(stall_s_);
     res.success = true;
     res.message = "card clock frozen for " + std::to_string(stall_s_) + " s";
     return true;
+  }
+
+  // The render thread owns the card: it takes it away and brings it back (replug_pending_).
+  bool onUnplug(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    bool expected = false;
+    res.success = unplug_requested_.compare_exchange_strong(expected, true);
+    res.message = res.success ? "card unplugged for " + std::to_string(unplug_s_) + " s" : "already unplugged";
+    return true;
+  }
+
+  // Destroys the card (open PCMs see -ENODEV), waits unplug_s, creates it again.
+  void unplugAndReplug() {
+    {
+      std::lock_guard<std::mutex> lock(device_mutex_);
+      device_.reset();
+    }
+    NODELET_WARN("FakeAudioNodelet: card %s unplugged for %.2f s", config_.shm_name.c_str(), unplug_s_);
+    const timespec away{static_cast<time_t>(unplug_s_), static_cast<long>(std::fmod(unplug_s_, 1.0) * 1e9)};
+    clock_nanosleep(CLOCK_MONOTONIC, 0, &away, nullptr);
+    try {
+      auto card = std::make_unique<FakeAudioDevice>(config_);
+      std::lock_guard<std::mutex> lock(device_mutex_);
+      device_ = std::move(card);
+      NODELET_INFO("FakeAudioNodelet: card %s plugged back", config_.shm_name.c_str());
+    } catch (const std::exception& e) {
+      NODELET_ERROR("FakeAudioNodelet: card %s not plugged back: %s", config_.shm_name.c_str(), e.what());
+    }
+    unplug_requested_ = false;
   }
 
   // The source in the head frame at ROS time t.
@@ -154,6 +193,8 @@ class FakeAudioNodelet : public nodelet::Nodelet {
     const double rate = device_->config().rate;
     const timespec period{0, static_cast<long>(lead_ms_ * 1e6 / 4)};  // four refills per lead
     while (!stop_) {
+      if (unplug_requested_) unplugAndReplug();
+      if (!device_) return;  // a card that could not be plugged back (logged)
       const size_t n = std::min(device_->framesDue(lead), static_cast<size_t>(device_->capacityFrames() / 2));
       if (n > 0) {
         // Capture times of the block's first and last frames, in ROS time.
@@ -173,6 +214,11 @@ class FakeAudioNodelet : public nodelet::Nodelet {
   }
 
   void diagnose(diagnostic_updater::DiagnosticStatusWrapper& stat) {
+    std::lock_guard<std::mutex> device_lock(device_mutex_);
+    if (!device_) {
+      stat.summary(diagnostic_msgs::DiagnosticStatus::WARN, "card unplugged");
+      return;
+    }
     const uint64_t missed = device_->missedFrames();
     stat.summary(missed > reported_missed_ ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
                  missed > reported_missed_ ? "the renderer fell behind the card (gap of silence)" : "rendering");
@@ -189,10 +235,13 @@ class FakeAudioNodelet : public nodelet::Nodelet {
 
   std::unique_ptr<binloc::HrtfSet> hrtf_;
   std::unique_ptr<binloc::BinauralRenderer> renderer_;
+  std::mutex device_mutex_;  // guards device_ against the render thread's unplug (services, diagnostics)
   std::unique_ptr<FakeAudioDevice> device_;
+  std::atomic<bool> unplug_requested_{false};
   std::vector<float> rendered_;
   std::vector<unsigned char> converted_;
-  double lead_ms_ = 50.0, stall_s_ = 0.3;
+  FakeAudioConfig config_;
+  double lead_ms_ = 50.0, stall_s_ = 0.3, unplug_s_ = 0.5;
   Eigen::Vector2d static_source_;
   std::mutex mutex_;  // guards the ground truth
   Sample previous_, last_;
@@ -200,7 +249,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
   std::atomic<uint64_t> clipped_{0};
   uint64_t reported_missed_ = 0;
   ros::Subscriber sub_;
-  ros::ServiceServer stall_srv_;
+  ros::ServiceServer stall_srv_, unplug_srv_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
   ros::WallTimer diag_timer_;
   std::atomic<bool> stop_{false};

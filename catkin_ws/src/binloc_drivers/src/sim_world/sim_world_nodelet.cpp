@@ -13,10 +13,13 @@
 // (initial base pose in map), source_x, source_y (m, map), neck_x, neck_y (m, neck axis in
 // base_link), actuation_noise (relative std of the executed velocities, 0.02),
 // odometry_translation_std (m per sqrt(m) travelled, 0.0158), odometry_rotation_std (rad per
-// sqrt(rad) turned, 0.0158), seed (1), cmd_timeout (s, 0.5).
+// sqrt(rad) turned, 0.0158), seed (1), cmd_timeout (s, 0.5), tf_pause_s (s, 1.0).
 // Topics: in /cmd_vel (geometry_msgs/Twist), /sim/neck_truth (sensor_msgs/JointState, the drive's
-// true angle; 0 until it arrives); out /sim/source (PointStamped, map), /sim/source_in_head
-// (PointStamped, frame head_truth), /sim/head_truth (PoseStamped, map), tf.
+// true angle; 0 until it arrives), /sim/place_source (PointStamped, frame map: moves the source
+// there; other frames are refused with a warning); out /sim/source (PointStamped, map),
+// /sim/source_in_head (PointStamped, frame head_truth), /sim/head_truth (PoseStamped, map), tf.
+// Service ~pause_tf (std_srvs/Trigger): fault injection, no tf for tf_pause_s (the world goes on
+// moving, the ground-truth topics go on), as when the odometry's publisher hangs.
 #include <geometry_msgs/PointStamped.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -24,6 +27,7 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <cmath>
@@ -77,10 +81,12 @@ class SimWorldNodelet : public nodelet::Nodelet {
     pnh.param("odometry_rotation_std", spec.odometry_rotation_std, spec.odometry_rotation_std);
     pnh.param("cmd_timeout", cmd_timeout_, 0.5);
     pnh.param("seed", seed, 1);
+    pnh.param("tf_pause_s", tf_pause_s_, 1.0);
     if (!(rate > 0.0) || (base != "holonomic" && base != "differential") || spec.actuation_noise < 0.0 ||
-        spec.odometry_translation_std < 0.0 || spec.odometry_rotation_std < 0.0 || !(cmd_timeout_ > 0.0)) {
+        spec.odometry_translation_std < 0.0 || spec.odometry_rotation_std < 0.0 || !(cmd_timeout_ > 0.0) ||
+        !(tf_pause_s_ >= 0.0)) {
       NODELET_FATAL("SimWorld: bad parameters: rate must be > 0 (got %g), base holonomic or differential "
-                    "(got '%s'), noises >= 0, cmd_timeout > 0; the world does not run",
+                    "(got '%s'), noises >= 0, cmd_timeout > 0, tf_pause_s >= 0; the world does not run",
                     rate, base.c_str());
       return;
     }
@@ -95,14 +101,11 @@ class SimWorldNodelet : public nodelet::Nodelet {
     head_pub_ = nh.advertise<geometry_msgs::PoseStamped>("/sim/head_truth", 10);
     cmd_sub_ = nh.subscribe("/cmd_vel", 10, &SimWorldNodelet::onCmdVel, this);
     neck_sub_ = nh.subscribe("/sim/neck_truth", 10, &SimWorldNodelet::onNeckTruth, this);
+    place_sub_ = nh.subscribe("/sim/place_source", 1, &SimWorldNodelet::onPlaceSource, this);
+    pause_srv_ = pnh.advertiseService("pause_tf", &SimWorldNodelet::onPauseTf, this);
     broadcaster_ = std::make_unique<tf2_ros::TransformBroadcaster>();
 
-    geometry_msgs::PointStamped src;
-    src.header.stamp = ros::Time::now();
-    src.header.frame_id = "map";
-    src.point.x = source_.x();
-    src.point.y = source_.y();
-    source_pub_.publish(src);
+    publishSource(source_);
     timer_ = nh.createTimer(ros::Duration(dt_), &SimWorldNodelet::step, this);
   }
 
@@ -110,6 +113,39 @@ class SimWorldNodelet : public nodelet::Nodelet {
     std::lock_guard<std::mutex> lock(mutex_);
     cmd_ = *msg;
     cmd_stamp_ = ros::Time::now();
+  }
+
+  void publishSource(const Eigen::Vector2d& source) {
+    geometry_msgs::PointStamped src;
+    src.header.stamp = ros::Time::now();
+    src.header.frame_id = "map";
+    src.point.x = source.x();
+    src.point.y = source.y();
+    source_pub_.publish(src);
+  }
+
+  void onPlaceSource(const geometry_msgs::PointStamped::ConstPtr& msg) {
+    if (msg->header.frame_id != "map" || !std::isfinite(msg->point.x) || !std::isfinite(msg->point.y)) {
+      NODELET_WARN("SimWorld: /sim/place_source refused: frame '%s' (must be map), point (%g, %g) (must be finite)",
+                   msg->header.frame_id.c_str(), msg->point.x, msg->point.y);
+      return;
+    }
+    const Eigen::Vector2d source(msg->point.x, msg->point.y);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      source_ = source;
+    }
+    publishSource(source);
+    NODELET_INFO("SimWorld: source placed at (%.2f, %.2f) in map", source.x(), source.y());
+  }
+
+  bool onPauseTf(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    tf_resume_ = ros::Time::now() + ros::Duration(tf_pause_s_);
+    res.success = true;
+    res.message = "no tf for " + std::to_string(tf_pause_s_) + " s";
+    NODELET_WARN("SimWorld: tf paused for %.2f s (fault injection)", tf_pause_s_);
+    return true;
   }
 
   void onNeckTruth(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -122,8 +158,12 @@ class SimWorldNodelet : public nodelet::Nodelet {
     const ros::Time now = ros::Time::now();
     binloc::MotionCommand command;  // zero unless a fresh /cmd_vel holds
     double neck = 0.0;
+    bool tf_paused = false;
+    Eigen::Vector2d source;
     {
       std::lock_guard<std::mutex> lock(mutex_);
+      tf_paused = now < tf_resume_;
+      source = source_;
       if (!cmd_stamp_.isZero() && (now - cmd_stamp_).toSec() < cmd_timeout_) {
         command.base_vx = cmd_.linear.x;
         command.base_vy = cmd_.linear.y;
@@ -136,8 +176,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
     const binloc::Pose2& odom = base_->odometry();
 
     const binloc::Pose2 map_to_odom = truth.compose(odom.inverse());
-    broadcaster_->sendTransform(toTransform(map_to_odom, "map", "odom", now));
-    broadcaster_->sendTransform(toTransform(odom, "odom", "base_link", now));
+    if (!tf_paused) {
+      broadcaster_->sendTransform(toTransform(map_to_odom, "map", "odom", now));
+      broadcaster_->sendTransform(toTransform(odom, "odom", "base_link", now));
+    }
 
     const binloc::Pose2 head = truth.compose(neck_mount_).compose({0.0, 0.0, neck});
     geometry_msgs::PoseStamped head_msg;
@@ -149,7 +191,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
     head_msg.pose.orientation.w = std::cos(head.yaw / 2);
     head_pub_.publish(head_msg);
 
-    const Eigen::Vector2d s = head.inverseTransform(source_);
+    const Eigen::Vector2d s = head.inverseTransform(source);
     geometry_msgs::PointStamped in_head;
     in_head.header.stamp = now;
     in_head.header.frame_id = "head_truth";
@@ -161,13 +203,15 @@ class SimWorldNodelet : public nodelet::Nodelet {
   std::mt19937_64 rng_;  // before base_, which draws from it
   std::unique_ptr<binloc::MobileBase> base_;
   binloc::Pose2 neck_mount_;
+  double cmd_timeout_ = 0.5, dt_ = 0.01, tf_pause_s_ = 1.0;
+  std::mutex mutex_;  // guards the callbacks' state below, read by the step timer
   Eigen::Vector2d source_{2.0, 0.0};
-  double cmd_timeout_ = 0.5, dt_ = 0.01, neck_angle_ = 0.0;
+  double neck_angle_ = 0.0;
   geometry_msgs::Twist cmd_;
-  ros::Time cmd_stamp_;
-  std::mutex mutex_;
+  ros::Time cmd_stamp_, tf_resume_;
   ros::Publisher source_pub_, source_in_head_pub_, head_pub_;
-  ros::Subscriber cmd_sub_, neck_sub_;
+  ros::Subscriber cmd_sub_, neck_sub_, place_sub_;
+  ros::ServiceServer pause_srv_;
   ros::Timer timer_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> broadcaster_;
 };

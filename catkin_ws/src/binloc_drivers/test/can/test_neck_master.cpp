@@ -187,6 +187,27 @@ TEST(NeckMaster, CommandWatchdogStopsTheMotor) {
   EXPECT_EQ(r.master_->status().drive_state, State::kOperationEnabled);  // stopped, not faulted
 }
 
+TEST(NeckMaster, LostFramesAreCountedAsMissedTpdosAndTheDriveRidesThroughThem) {
+  Rig r;
+  ASSERT_TRUE(r.bringUp());
+  ASSERT_TRUE(r.enable());
+  auto keep_moving = [&] { r.master_->commandVelocity(0.3, r.t_); };
+  r.run(1.0, keep_moving);
+  EXPECT_EQ(r.master_->status().tpdos_missed, 0u);  // a clean bus: every SYNC answered in its cycle
+  const uint64_t syncs = r.master_->status().sync_count;
+  r.bus_->setDropRate(0.02);
+  r.run(5.0, keep_moving);
+  r.bus_->setDropRate(0.0);
+  const NeckDriveStatus s = r.master_->status();
+  // A cycle misses its TPDO2 when the SYNC or the TPDO2 is lost: about 1 - 0.98^2 = 4 % of them.
+  const double missed = static_cast<double>(s.tpdos_missed) / static_cast<double>(s.sync_count - syncs);
+  EXPECT_GT(missed, 0.01);
+  EXPECT_LT(missed, 0.10);
+  EXPECT_TRUE(r.enabled()) << s.fault_text;
+  r.run(1.0, keep_moving);
+  EXPECT_EQ(r.master_->status().tpdos_missed, s.tpdos_missed);  // none once the bus is clean again
+}
+
 TEST(NeckMaster, HeartbeatLossIsDetectedWithinThreePeriodsAndStopsTheMotion) {
   Rig r;
   ASSERT_TRUE(r.bringUp());

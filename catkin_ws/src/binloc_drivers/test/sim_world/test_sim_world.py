@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """The world's ground truth follows the commanded twist; odometry drifts; the source is reported
-in the true head frame."""
+in the true head frame; the source can be re-placed; tf can be paused (fault injection)."""
 import math
+import threading
 import unittest
 
 import rospy
 import rostest
 import tf2_ros
-from geometry_msgs.msg import PointStamped, Twist
+from geometry_msgs.msg import Point, PointStamped, PoseStamped, Twist
 from sensor_msgs.msg import JointState
+from std_srvs.srv import Trigger
+from tf2_msgs.msg import TFMessage
 
 
 def yaw_of(q):
@@ -71,6 +74,57 @@ class SimWorld(unittest.TestCase):
         ey = -math.sin(head_yaw) * dx + math.cos(head_yaw) * dy
         self.assertAlmostEqual(msg.point.x, ex, delta=1e-6)
         self.assertAlmostEqual(msg.point.y, ey, delta=1e-6)
+
+    def test_pause_tf_withholds_the_transforms_only(self):
+        lock = threading.Lock()
+        tf_times, truth_times = [], []
+
+        def on_tf(msg):
+            if any(t.child_frame_id == 'odom' for t in msg.transforms):
+                with lock:
+                    tf_times.append(rospy.get_time())
+
+        def on_truth(_):
+            with lock:
+                truth_times.append(rospy.get_time())
+        subs = [rospy.Subscriber('/tf', TFMessage, on_tf), rospy.Subscriber('/sim/head_truth', PoseStamped, on_truth)]
+        rospy.sleep(1.0)
+        rospy.wait_for_service('/world/pause_tf', 5.0)
+        called = rospy.get_time()
+        res = rospy.ServiceProxy('/world/pause_tf', Trigger)()
+        self.assertTrue(res.success, res.message)
+        rospy.sleep(2.0)
+        for sub in subs:
+            sub.unregister()
+        with lock:
+            gaps = [(b - a, a) for a, b in zip(tf_times, tf_times[1:])]
+            longest, began = max(gaps)
+            truth_gap = max(b - a for a, b in zip(truth_times, truth_times[1:]))
+        # tf_pause_s is 1 s: one gap of about that, starting at the call; the truth went on.
+        self.assertAlmostEqual(longest, 1.0, delta=0.2)
+        self.assertLess(abs(began - called), 0.2)
+        self.assertLess(truth_gap, 0.3)
+        self.assertGreater(tf_times[-1], called + 1.5)  # and tf is back
+
+    def test_place_source_moves_the_source_in_map(self):
+        place = rospy.Publisher('/sim/place_source', PointStamped, queue_size=1, latch=True)
+        place.publish(PointStamped(header=rospy.Header(frame_id='odom'), point=Point(x=9.0, y=9.0)))
+        rospy.sleep(0.5)  # refused: not in map
+        self.assertAlmostEqual(rospy.wait_for_message('/sim/source', PointStamped, 5.0).point.x, 2.0)
+        place.publish(PointStamped(header=rospy.Header(frame_id='map'), point=Point(x=-1.0, y=3.0)))
+        deadline = rospy.get_time() + 5.0
+        while rospy.get_time() < deadline:
+            src = rospy.wait_for_message('/sim/source', PointStamped, 5.0)
+            if src.point.x == -1.0:
+                break
+            rospy.sleep(0.1)
+        self.assertEqual((src.point.x, src.point.y), (-1.0, 3.0))
+        # The source in the head frame follows: its distance from the head is the new one.
+        head = rospy.wait_for_message('/sim/head_truth', PoseStamped, 5.0).pose.position
+        in_head = rospy.wait_for_message('/sim/source_in_head', PointStamped, 5.0).point
+        self.assertAlmostEqual(math.hypot(in_head.x, in_head.y), math.hypot(-1.0 - head.x, 3.0 - head.y), delta=1e-3)
+        place.publish(PointStamped(header=rospy.Header(frame_id='map'), point=Point(x=2.0, y=1.0)))  # as launched
+        rospy.sleep(0.5)
 
 
 if __name__ == '__main__':

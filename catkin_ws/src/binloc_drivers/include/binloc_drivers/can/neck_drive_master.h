@@ -76,6 +76,7 @@ struct NeckDriveStatus {
   std::string bus_error;
   uint64_t sdo_retries = 0, sdo_timeouts = 0, sdo_aborts = 0, bringup_attempts = 0,
            emcy_count = 0, sync_count = 0;
+  uint64_t tpdos_missed = 0;  // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
   std::string device_name;
 };
 
@@ -139,7 +140,8 @@ class NeckDriveMaster {
   uint64_t attempts_ = 0;
   std::string fault_text_, note_, device_name_, last_emcy_;
   bool bringup_fault_ = false;  // fault_text_ is about the bus or the bring-up
-  uint64_t emcy_count_ = 0, sync_count_ = 0;
+  uint64_t emcy_count_ = 0, sync_count_ = 0, tpdos_missed_ = 0;
+  bool awaiting_tpdo_ = false;  // a SYNC went out while running and its TPDO2 has not come yet
 
   // Drive image (from TPDOs and heartbeats).
   uint16_t statusword_ = 0;

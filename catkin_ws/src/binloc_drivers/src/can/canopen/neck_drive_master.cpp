@@ -188,6 +188,7 @@ bool NeckDriveMaster::readFrames(double now) {
     // Nothing could be heard during the bus-off: do not blame the drive's heartbeat for it.
     last_heartbeat_ = now;
     have_tpdo1_ = have_tpdo2_ = false;  // the drive image is stale: decide on fresh TPDOs only
+    awaiting_tpdo_ = false;
     note_ = "bus restarted after bus-off";
     if (config_.resume_after_comm_outage && enabled_before_outage_) {
       enable_requested_ = true;
@@ -233,6 +234,7 @@ void NeckDriveMaster::onFrame(const can_frame& f, double now) {
     position_counts_ = static_cast<long>(getLeSigned(f.data, 4));
     velocity_counts_ = static_cast<long>(getLeSigned(f.data + 4, 4));
     have_tpdo2_ = true;
+    awaiting_tpdo_ = false;
     sample_time_ = now;
   }
 }
@@ -519,7 +521,13 @@ void NeckDriveMaster::writeCycle() {
   putLe(r2.data + 4, static_cast<uint32_t>(static_cast<int32_t>(std::lround(setpoint_.velocity() * cpr))), 4);
   send(r1);
   send(r2);
-  if (send(makeSync())) ++sync_count_;
+  if (send(makeSync())) {
+    ++sync_count_;
+    // The drive answers every SYNC with its TPDOs within the cycle: one still missing when the
+    // next SYNC goes out was lost (a frame dropped, or its SYNC) or late.
+    if (awaiting_tpdo_) ++tpdos_missed_;
+    awaiting_tpdo_ = phase_ == MasterPhase::kRunning;
+  }
 }
 
 void NeckDriveMaster::publish(double now) {
@@ -553,6 +561,7 @@ void NeckDriveMaster::publish(double now) {
   s.bringup_attempts = attempts_;
   s.emcy_count = emcy_count_;
   s.sync_count = sync_count_;
+  s.tpdos_missed = tpdos_missed_;
   s.device_name = device_name_;
   std::lock_guard<std::mutex> lock(mutex_);
   status_ = s;

@@ -2,7 +2,7 @@
 // Subscribes  neck/command     binloc_msgs/NeckCommand (VELOCITY: rad/s, POSITION: rad)
 // Publishes   joint_states     sensor_msgs/JointState (joint `joint_name`, default neck_joint)
 //             tf               `parent_frame` (neck_link) -> `child_frame` (head), yaw = joint angle
-//             /diagnostics     drive state, bus state and errors, heartbeat age, SDO retries, ...
+//             /diagnostics     drive state, bus state and errors, heartbeat age, SDO retries, TPDOs missed, ...
 // Services    ~enable ~disable ~recover (std_srvs/Trigger; each answers once the drive got there,
 //             or with the reason it did not within `service_timeout`)
 // Parameters (private): bus_url (sim:/tmp/binloc_can.sock | socketcan:can0), node_id (1),
@@ -240,6 +240,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("frames tx", s.bus.tx);
     d.add("frames rx", s.bus.rx);
     d.add("SYNC sent", s.sync_count);
+    d.add("TPDOs missed", s.tpdos_missed);
     d.add("SDO retries", s.sdo_retries);
     d.add("SDO timeouts", s.sdo_timeouts);
     d.add("SDO aborts", s.sdo_aborts);
