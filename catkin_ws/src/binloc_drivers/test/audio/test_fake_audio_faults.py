@@ -73,7 +73,8 @@ class FakeAudioFaults(unittest.TestCase):
         reopens = int(self.capture_diag['reopens'])
         chunks = self.fault_then_clean('/fake_audio/unplug')
         i = self.assert_one_discontinuity(chunks)
-        self.assertGreater(chunks[i][0] - chunks[i - 1][0], 0.4)  # nothing while the card was out (0.5 s)
+        # The samples the card did not deliver while it was out (0.5 s), as the capture accounts them.
+        self.assertGreater((chunks[i][1] - chunks[i - 1][1] - chunks[i - 1][2]) / 44100.0, 0.4)
         deadline = rospy.get_time() + 3.0
         while int(self.capture_diag['reopens']) == reopens and rospy.get_time() < deadline:
             rospy.sleep(0.1)

@@ -76,17 +76,17 @@ class SimWorld(unittest.TestCase):
         self.assertAlmostEqual(msg.point.y, ey, delta=1e-6)
 
     def test_pause_tf_withholds_the_transforms_only(self):
+        # Stamps, not arrival times: how late this process hears of a message must not matter.
         lock = threading.Lock()
-        tf_times, truth_times = [], []
+        tf_stamps, truth_stamps = [], []
 
         def on_tf(msg):
-            if any(t.child_frame_id == 'odom' for t in msg.transforms):
-                with lock:
-                    tf_times.append(rospy.get_time())
-
-        def on_truth(_):
             with lock:
-                truth_times.append(rospy.get_time())
+                tf_stamps.extend(t.header.stamp.to_sec() for t in msg.transforms if t.child_frame_id == 'odom')
+
+        def on_truth(msg):
+            with lock:
+                truth_stamps.append(msg.header.stamp.to_sec())
         subs = [rospy.Subscriber('/tf', TFMessage, on_tf), rospy.Subscriber('/sim/head_truth', PoseStamped, on_truth)]
         rospy.sleep(1.0)
         rospy.wait_for_service('/world/pause_tf', 5.0)
@@ -97,14 +97,14 @@ class SimWorld(unittest.TestCase):
         for sub in subs:
             sub.unregister()
         with lock:
-            gaps = [(b - a, a) for a, b in zip(tf_times, tf_times[1:])]
-            longest, began = max(gaps)
-            truth_gap = max(b - a for a, b in zip(truth_times, truth_times[1:]))
-        # tf_pause_s is 1 s: one gap of about that, starting at the call; the truth went on.
-        self.assertAlmostEqual(longest, 1.0, delta=0.2)
+            longest, began = max((b - a, a) for a, b in zip(tf_stamps, tf_stamps[1:]))
+            during = [t for t in truth_stamps if began + 0.1 < t < began + 0.9]
+        # tf_pause_s is 1 s: one gap of that (a 100 Hz timer: to a period or two), from the call.
+        self.assertGreaterEqual(longest, 0.98)
+        self.assertLess(longest, 1.2)
         self.assertLess(abs(began - called), 0.2)
-        self.assertLess(truth_gap, 0.3)
-        self.assertGreater(tf_times[-1], called + 1.5)  # and tf is back
+        self.assertGreater(len(during), 40)  # the ground truth went on at 100 Hz meanwhile
+        self.assertGreater(tf_stamps[-1], began + 1.5)  # and tf is back
 
     def test_place_source_moves_the_source_in_map(self):
         place = rospy.Publisher('/sim/place_source', PointStamped, queue_size=1, latch=True)
