@@ -6,7 +6,12 @@
 // sample), the exact odom -> head tf at the end of the chunk and the neck's joint state.
 // Parameters (private): source_x, source_y (m, odom), sample_rate (44100), chunk_frames (441),
 // snr_db (20), seed (1), audio (true: false publishes tf only), stop_audio_after (s, <= 0:
-// never), hrtf (SOFA path).
+// never), hrtf (SOFA path). Fault injection into the audio of chunk number k (0: never):
+// nan_every_chunks n (one NaN sample when k % n == n - 1), inf_every_chunks n (+Inf and -Inf
+// when k % n == n / 2), silence_every_chunks n with silence_chunks m (all zeros when
+// k % n < m; silence wins over NaN and Inf), all only before faults_until s (<= 0: always);
+// wait_for_subscribers n: nothing is published until the audio has n subscribers (a test
+// then sees every chunk the component sees).
 #include <binloc_msgs/BinauralAudio.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -15,9 +20,12 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
+#include <vector>
 
 #include "binloc/common/pose2.h"
 #include "binloc/hrtf/hrtf_set.h"
@@ -41,6 +49,13 @@ class World {
     pnh.param("audio", audio_, true);
     pnh.param("stop_audio_after", stop_after_, 0.0);
     pnh.param("hrtf", hrtf_path, hrtf_path);
+    pnh.param("nan_every_chunks", nan_every_, 0);
+    pnh.param("inf_every_chunks", inf_every_, 0);
+    pnh.param("silence_every_chunks", silence_every_, 0);
+    pnh.param("silence_chunks", silence_chunks_, 0);
+    pnh.param("faults_until", faults_until_, 0.0);
+    pnh.param("wait_for_subscribers", wait_for_subscribers_, 0);
+    started_ = wait_for_subscribers_ <= 0;
     hrtf_ = std::make_unique<binloc::HrtfSet>(binloc::HrtfSet::load(hrtf_path, 1.0, rate_));
     binloc::RendererParams params;
     params.snr_db = snr_db;
@@ -68,6 +83,11 @@ class World {
   binloc::Pose2 head() const { return base_.compose({0.0, 0.0, neck_angle_}); }
 
   void tick(const ros::WallTimerEvent&) {
+    if (!started_) {
+      if (static_cast<int>(audio_pub_.getNumSubscribers()) < wait_for_subscribers_) return;
+      started_ = true;
+      start_ = ros::Time::now();
+    }
     const double dt = chunk_ / rate_;
     const ros::Time t0 = start_ + ros::Duration(static_cast<double>(index_) / rate_);
     const binloc::Pose2 head0 = head();
@@ -98,9 +118,23 @@ class World {
       msg->samples.resize(2 * static_cast<size_t>(chunk_));
       renderer_->render(head0.inverseTransform(source_), head1.inverseTransform(source_), msg->samples.data(),
                         static_cast<size_t>(chunk_));
+      if (faults_until_ <= 0.0 || (t0 - start_).toSec() < faults_until_) injectFaults(index_ / chunk_, msg->samples);
       audio_pub_.publish(msg);
     }
     index_ += static_cast<uint64_t>(chunk_);
+  }
+
+  void injectFaults(uint64_t k, std::vector<float>& samples) const {
+    if (silence_every_ > 0 && static_cast<int>(k % silence_every_) < silence_chunks_) {
+      std::fill(samples.begin(), samples.end(), 0.0f);
+      return;
+    }
+    if (nan_every_ > 0 && static_cast<int>(k % nan_every_) == nan_every_ - 1)
+      samples[samples.size() / 3] = std::numeric_limits<float>::quiet_NaN();
+    if (inf_every_ > 0 && static_cast<int>(k % inf_every_) == inf_every_ / 2) {
+      samples[1] = std::numeric_limits<float>::infinity();
+      samples[samples.size() - 2] = -std::numeric_limits<float>::infinity();
+    }
   }
 
   void broadcast(const binloc::Pose2& p, const ros::Time& stamp) {
@@ -116,8 +150,10 @@ class World {
   }
 
   Eigen::Vector2d source_;
-  double rate_ = 44100.0, stop_after_ = 0.0;
-  int chunk_ = 441;
+  double rate_ = 44100.0, stop_after_ = 0.0, faults_until_ = 0.0;
+  int chunk_ = 441, nan_every_ = 0, inf_every_ = 0, silence_every_ = 0, silence_chunks_ = 0;
+  int wait_for_subscribers_ = 0;
+  bool started_ = false;
   bool audio_ = true;
   std::unique_ptr<binloc::HrtfSet> hrtf_;
   std::unique_ptr<binloc::BinauralRenderer> renderer_;
