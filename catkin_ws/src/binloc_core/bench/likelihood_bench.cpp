@@ -3,6 +3,11 @@
 // BM_ProcessWindow: time of AzimuthEstimator::process for one 50 ms window, 2 channels at
 // 44.1 kHz, 1-degree grid (360 directions), default parameters. Goal: <= 0.2 ms on one core.
 //
+// BM_Construct/<rate_hz>: AzimuthEstimator construction with default parameters (the HRTF loaded
+// once outside the loop): FFTW plan, band HRTF weights, the fixed-direction law and the
+// detector's null-law calibration (2000 simulated noise windows). It is the start-up cost of
+// every tool and node (binloc_replay, binloc_sim, the component); goal <= 50 ms.
+//
 // BM_AzimuthSpread/<snr_db>/<azimuth_deg>: RMS error of the best azimuth (front/back resolved
 // to the nearer of truth and mirror) over 400 windows of the paper's source (band noise, 1 kHz
 // centre, 1 kHz wide) rendered at 1 m at the given SNR (renderer's definition), against the
@@ -46,6 +51,17 @@ void BM_ProcessWindow(benchmark::State& state) {
   state.counters["window_ms"] = 1e3 * est.windowFrames() / fs;
 }
 BENCHMARK(BM_ProcessWindow)->Unit(benchmark::kMicrosecond);
+
+void BM_Construct(benchmark::State& state) {
+  const double fs = static_cast<double>(state.range(0));
+  static const HrtfSet at48k = HrtfSet::load(kDefaultSofaPath, 1.0, 48000.0);
+  const HrtfSet& hrtf = fs == kemar().sampleRate() ? kemar() : at48k;
+  for (auto _ : state) {
+    AzimuthEstimator est(hrtf, fs);
+    benchmark::DoNotOptimize(est.nullShape());
+  }
+}
+BENCHMARK(BM_Construct)->Arg(44100)->Arg(48000)->ArgName("rate_hz")->Unit(benchmark::kMillisecond);
 
 double crbAzimuthDeg(double azimuth_deg, double distance, const BandNoiseSource& src, double noise_std,
                      const LikelihoodParams& p) {

@@ -4,11 +4,14 @@
 #include <cmath>
 #include <complex>
 #include <limits>
-#include <random>
 #include <stdexcept>
+
+#include <boost/random/mersenne_twister.hpp>
+#include <boost/random/normal_distribution.hpp>
 
 #include "binloc/common/angles.h"
 #include "binloc/likelihood/gamma_law.h"
+#include "binloc/likelihood/stft_noise_law.h"
 
 namespace binloc {
 namespace {
@@ -66,7 +69,9 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   }
   frame_ = static_cast<double*>(fftw_malloc(sizeof(double) * n));
   spectrum_ = static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1)));
-  plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(n), frame_, spectrum_, FFTW_MEASURE);
+  // FFTW_ESTIMATE: FFTW_MEASURE's plan is faster per transform (4.0 against 5.3 us at n = 1500,
+  // ~10 us per window), but planning it costs ~0.18 s, the savings of ~17000 windows (14 min).
+  plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(n), frame_, spectrum_, FFTW_ESTIMATE);
 
   const size_t k = bins(), grid = hrtf.size();
   weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
@@ -86,6 +91,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   residual_.setZero(static_cast<Eigen::Index>(grid));
   peak_index_.reserve(grid);
   left_bins_.assign(k, 0.0);
+  right_bins_.assign(k, 0.0);
   rotation_stride_ = static_cast<size_t>(2 * max_shift_ + 1);
   for (size_t f = 0; f < k; ++f)
     for (int d = -max_shift_; d <= max_shift_; ++d)
@@ -95,9 +101,10 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   result_.log_likelihood.assign(grid, 0.0);
   result_.peak_azimuth.reserve(params_.max_peaks);
   result_.peak_log_likelihood.reserve(params_.max_peaks);
-  computeFixedDirectionLaw();
+  const StftNoiseLaw noise_law = stftNoiseLaw(window_, params_.hop, stft_frames_, bin_lo_, bin_hi_);
+  computeFixedDirectionLaw(noise_law);
   result_.information_scale = fixed_shape_ / static_cast<double>(k * stft_frames_);
-  calibrateNullLaw();
+  calibrateNullLaw(noise_law);
   reset();
 }
 
@@ -111,61 +118,101 @@ void AzimuthEstimator::reset() {
   noise_variance_bin_ = params_.initial_noise_variance > 0.0 ? params_.initial_noise_variance * window_energy_ : 0.0;
 }
 
-// Null law of the statistic: under white noise of variance s2 per sample the STFT coefficient
-// X(t,k) of one ear has variance s2 * sum w^2, and two coefficients of the same ear are
-// correlated by rho = sum_n w(n) w(n + dt*hop) e^{-j 2 pi (k n - k' (n + dt*hop)) / N} / sum w^2.
-// C = sum |z|^2 over the K band bins with z = u^H Y / sqrt(s2 sum w^2), u = H/|H| a unit vector
-// that varies slowly with frequency (u_k^H u_k' ~ 1 where rho is not negligible, i.e. for
-// neighbouring bins), so E[C] = K and Var[C] = sum_{b,b'} |rho_bb'|^2. A gamma law with that
-// mean and variance (shape K^2/Var, scale Var/K) is the Satterthwaite approximation; for
-// uncorrelated bins Var = K and it is exactly Gamma(K, 1).
-void AzimuthEstimator::computeFixedDirectionLaw() {
-  const size_t n = params_.frame_length, hop = params_.hop;
-  const size_t k = bins(), t_count = stft_frames_;
-  double variance = 0.0;
-  for (size_t dt = 0; dt < t_count; ++dt) {
-    const size_t shift = dt * hop;
-    if (shift >= n) break;
-    const double pairs = (dt == 0 ? 1.0 : 2.0) * static_cast<double>(t_count - dt);  // (t, t') and (t', t)
-    for (size_t a = 0; a < k; ++a)
-      for (size_t b = 0; b < k; ++b) {
-        const double ka = static_cast<double>(bin_lo_ + a), kb = static_cast<double>(bin_lo_ + b);
-        cd sum = 0.0;
-        for (size_t i = 0; i + shift < n; ++i)
-          sum += window_[i] * window_[i + shift] *
-                 std::polar(1.0, -2.0 * kPi * (ka * i - kb * static_cast<double>(i + shift)) / n);
-        variance += pairs * std::norm(sum / window_energy_);
-      }
-  }
-  const double mean = static_cast<double>(k * t_count);
+// Null law of the statistic: under white noise of variance s2 per sample the band STFT
+// coefficients X(t,k) of one ear are Gaussian with covariance s2 G, G = stftNoiseLaw(...)
+// (diagonal sum w^2). C = sum |z|^2 over the K band bins with z = u^H Y / sqrt(s2 sum w^2),
+// u = H/|H| a unit vector that varies slowly with frequency (u_k^H u_k' ~ 1 where G is not
+// negligible, i.e. for neighbouring bins), so E[C] = K and Var[C] = sum_{b,b'} |G_bb'|^2 /
+// (sum w^2)^2. A gamma law with that mean and variance (shape K^2/Var, scale Var/K) is the
+// Satterthwaite approximation; for uncorrelated bins Var = K and it is exactly Gamma(K, 1).
+void AzimuthEstimator::computeFixedDirectionLaw(const StftNoiseLaw& law) {
+  const double mean = static_cast<double>(bins() * stft_frames_);
+  const double variance = law.covariance.cwiseAbs2().sum() / (window_energy_ * window_energy_);
   fixed_shape_ = mean * mean / variance;
   fixed_scale_ = variance / mean;
 }
 
 // The statistic is the captured energy of the BEST direction, a maximum over a continuum of
 // correlated gamma variables: larger than any fixed direction's (on the KEMAR ring and the
-// default band, by ~13 on a mean of K = 69), without a closed form. Its null law is therefore
-// calibrated once, here: noise-only windows of unit variance (fixed seed, deterministic) are
-// analysed exactly as in process() with the true noise variance, and a gamma law is fitted to
-// the statistic's mean and variance; the threshold is its upper quantile at the false-alarm rate.
-void AzimuthEstimator::calibrateNullLaw() {
-  std::mt19937_64 rng(params_.calibration_seed);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  std::vector<float> x(2 * window_frames_);
-  double sum = 0.0, sum2 = 0.0;
-  const size_t n = params_.calibration_windows;
-  for (size_t i = 0; i < n; ++i) {
-    for (float& v : x) v = normal(rng);
-    Eigen::Index best = 0;
-    const double total = analyseAligned(x.data(), best);
-    const double t = (total - residual_[best]) / window_energy_;
-    sum += t;
-    sum2 += t * t;
+// default band, by ~11 on a mean of K = 70), without a closed form. Its null law is therefore
+// calibrated once, here, by simulation: noise-only windows of unit variance (fixed seed,
+// deterministic) analysed exactly as process() computes the statistic. A shifted gamma law
+// (Pearson type III) is fitted to the statistic's mean, variance and skewness; the threshold is
+// its upper quantile at the false-alarm rate. The maximum's right tail is heavier than a gamma
+// law's with the same mean and variance (skewness 0.38 against 0.28 on KEMAR): fitting two
+// moments only put the threshold 1.7 too low (of 121) and the false-alarm rate at 1.4 times the
+// parameter at 1e-3 (150000 noise windows through process()); the third moment brings it to 1.00.
+// The statistic depends on the noise only through the band coefficients of both ears' frames,
+// so the simulation draws those directly from their exact Gaussian law (stftNoiseLaw: 2 x 70
+// real numbers per ear instead of 2205 samples and two FFTs), in batches whose residuals are one
+// matrix product.
+void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
+  // Real covariance = P' L D L' P (LDLT with pivoting: it is only semi-definite when the band
+  // holds the DC or Nyquist bin; rounding noise on D clamped), so the coefficients of one draw
+  // are P' L (sqrt(D) .* standard normal vector).
+  const Eigen::LDLT<Eigen::MatrixXd> ldlt(realCovariance(law));
+  const Eigen::Index dim = ldlt.rows(), half = dim / 2;
+  const Eigen::VectorXd scale = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::MatrixXd lower = ldlt.matrixL();
+
+  // Boost's ziggurat normal: ~3x faster than libstdc++'s polar method (a third of the
+  // calibration's time), and the same sequence on every platform for a given Boost.
+  boost::random::mt19937 rng(params_.calibration_seed);
+  boost::random::normal_distribution<double> normal;
+  const size_t n = params_.calibration_windows, batch = 250, k = bins();
+  Eigen::MatrixXd draws(dim, 2 * batch), coefficients, spectra(4 * k, batch), residuals;
+  double sum = 0.0, sum2 = 0.0, sum3 = 0.0;
+  for (size_t start = 0; start < n; start += batch) {
+    const auto m = static_cast<Eigen::Index>(std::min(batch, n - start));
+    for (Eigen::Index c = 0; c < 2 * m; ++c)
+      for (Eigen::Index i = 0; i < dim; ++i) draws(i, c) = scale[i] * normal(rng);
+    coefficients.noalias() = lower.triangularView<Eigen::UnitLower>() * draws.leftCols(2 * m);  // left, right, left, ...
+    coefficients = ldlt.transpositionsP().transpose() * coefficients;
+    for (Eigen::Index w = 0; w < m; ++w) {
+      cross_spectra_.setZero();
+      for (size_t t = 0; t < stft_frames_; ++t) {
+        for (size_t f = 0; f < k; ++f) {
+          const auto b = static_cast<Eigen::Index>(t * k + f);
+          left_bins_[f] = cd(coefficients(b, 2 * w), coefficients(half + b, 2 * w));
+          right_bins_[f] = cd(coefficients(b, 2 * w + 1), coefficients(half + b, 2 * w + 1));
+        }
+        addFrame(0);
+      }
+      spectra.col(w) = cross_spectra_;
+    }
+    residuals.noalias() = weights_ * spectra.leftCols(m);
+    for (Eigen::Index w = 0; w < m; ++w) {
+      const double t = (spectra.col(w).head(static_cast<Eigen::Index>(2 * k)).sum() - residuals.col(w).minCoeff()) / window_energy_;
+      sum += t;
+      sum2 += t * t;
+      sum3 += t * t * t;
+    }
   }
+  // Central moments from the raw ones (the mean is ~80 and the spread ~11: no cancellation
+  // that double precision notices).
   const double mean = sum / n, variance = sum2 / n - mean * mean;
-  null_shape_ = mean * mean / variance;
-  null_scale_ = variance / mean;
-  threshold_ = null_scale_ * gammaUpperQuantile(null_shape_, params_.false_alarm_rate);
+  const double third = sum3 / n - 3.0 * mean * sum2 / n + 2.0 * mean * mean * mean;
+  // location + Gamma(shape, scale) has skewness 2 / sqrt(shape); a (never seen) non-positive
+  // skewness is clamped to a nearly normal law.
+  const double skewness = std::max(third / std::pow(variance, 1.5), 0.05);
+  null_shape_ = 4.0 / (skewness * skewness);
+  null_scale_ = std::sqrt(variance / null_shape_);
+  null_location_ = mean - null_shape_ * null_scale_;
+  threshold_ = null_location_ + null_scale_ * gammaUpperQuantile(null_shape_, params_.false_alarm_rate);
+}
+
+// Adds one frame's band bins (left_bins_, right_bins_) to the cross-spectral sums: S_LL, S_RR
+// and S_LR = Y_L conj(Y_R) rotated by the realignment `shift` (see analyse).
+void AzimuthEstimator::addFrame(int shift) {
+  const size_t k = bins();
+  const size_t column = static_cast<size_t>(shift + max_shift_);
+  for (size_t f = 0; f < k; ++f) {
+    const cd lr = left_bins_[f] * std::conj(right_bins_[f]) * rotation_[f * rotation_stride_ + column];
+    cross_spectra_[static_cast<Eigen::Index>(f)] += std::norm(left_bins_[f]);
+    cross_spectra_[static_cast<Eigen::Index>(k + f)] += std::norm(right_bins_[f]);
+    cross_spectra_[static_cast<Eigen::Index>(2 * k + f)] += lr.real();
+    cross_spectra_[static_cast<Eigen::Index>(3 * k + f)] += lr.imag();
+  }
 }
 
 // STFT of both ears over the window, cross-spectral sums per band bin (S_LL, S_RR,
@@ -183,18 +230,10 @@ double AzimuthEstimator::analyse(const float* x, int shift) {
       const float* frame_start = x + 2 * (base + (ear == 0 ? left_offset : right_offset));
       for (size_t i = 0; i < n; ++i) frame_[i] = window_[i] * frame_start[2 * i + ear];
       fftw_execute(plan_);
-      for (size_t f = 0; f < k; ++f) {
-        const cd y(spectrum_[bin_lo_ + f][0], spectrum_[bin_lo_ + f][1]);
-        cross_spectra_[static_cast<Eigen::Index>(ear * k + f)] += std::norm(y);
-        if (ear == 0) {
-          left_bins_[f] = y;  // kept until the right ear's frame is transformed
-        } else {
-          const cd lr = left_bins_[f] * std::conj(y) * rotation_[f * rotation_stride_ + static_cast<size_t>(shift + max_shift_)];
-          cross_spectra_[static_cast<Eigen::Index>(2 * k + f)] += lr.real();
-          cross_spectra_[static_cast<Eigen::Index>(3 * k + f)] += lr.imag();
-        }
-      }
+      std::vector<cd>& bins = ear == 0 ? left_bins_ : right_bins_;
+      for (size_t f = 0; f < k; ++f) bins[f] = cd(spectrum_[bin_lo_ + f][0], spectrum_[bin_lo_ + f][1]);
     }
+    addFrame(shift);
   }
   residual_.noalias() = weights_ * cross_spectra_;
   return cross_spectra_.head(static_cast<Eigen::Index>(2 * k)).sum();
@@ -202,12 +241,11 @@ double AzimuthEstimator::analyse(const float* x, int shift) {
 
 // The per-bin model Y = H S holds for frames much longer than the delays involved; its error
 // grows with the interaural delay (the two ears' frames see the source shifted by the ITD).
-// Two passes: the first, on aligned frame grids, finds the best direction; the second
-// realigns the ears' frames by that direction's ITD (rounded to a sample), which removes most
-// of the model error near the peak, where it biases the argmax, and evaluates L again.
-double AzimuthEstimator::analyseAligned(const float* x, Eigen::Index& best) {
-  double total = analyse(x, 0);
-  residual_.minCoeff(&best);
+// Two passes: the first (analyse(x, 0), done by the caller) on aligned frame grids finds the
+// best direction; this second one realigns the ears' frames by that direction's ITD (rounded
+// to a sample), which removes most of the model error near the peak, where it biases the
+// argmax, and evaluates L again. Returns the band energy of the pass that residual_ holds.
+double AzimuthEstimator::realign(const float* x, Eigen::Index& best, double total) {
   alignment_ = 0;
   if (params_.interaural_alignment) {
     alignment_ = std::clamp(static_cast<int>(std::lround(itd_samples_[static_cast<size_t>(best)])), -max_shift_, max_shift_);
@@ -246,8 +284,15 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   r.valid = true;
 
   const size_t k = bins();
+  // Activity statistic: the energy captured by the best direction on the frame grid (first
+  // pass), whose law calibrateNullLaw simulates exactly. The realignment serves the likelihood;
+  // for detection it would recover a fraction ~(pi d / N)^2 <= 4e-3 of a lateral source's
+  // energy (measured at equal threshold: -2 to -4% relative detection probability between -16
+  // and -14 dB, about 0.1 dB).
   Eigen::Index best = 0;
-  const double total = analyseAligned(x, best);
+  const double grid_total = analyse(x, 0);
+  const double captured = grid_total - residual_.minCoeff(&best);
+  const double total = realign(x, best, grid_total);
   const double min_residual = residual_[best];
   r.alignment_samples = alignment_;
 
@@ -266,7 +311,7 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   findPeaks();
 
   // Activity: energy captured by the best direction against its noise-only gamma law.
-  r.statistic = (total - min_residual) / noise_variance_bin_;
+  r.statistic = captured / noise_variance_bin_;
   r.active = r.statistic > threshold_;
   if (!r.active) {
     const double a = params_.noise_adaptation;

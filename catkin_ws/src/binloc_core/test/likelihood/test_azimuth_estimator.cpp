@@ -147,7 +147,8 @@ TEST(AzimuthEstimator, NullLawIsGammaKForIndependentBins) {
   EXPECT_NEAR(est.fixedDirectionScale(), 1.0, 1e-9);
   // The best direction captures more than a fixed one (the max over directions), with a
   // spread of the same size.
-  const double mean = est.nullShape() * est.nullScale(), var = mean * est.nullScale();
+  const double mean = est.nullLocation() + est.nullShape() * est.nullScale(),
+               var = est.nullShape() * est.nullScale() * est.nullScale();
   EXPECT_GT(mean, k + 1.0);
   EXPECT_NEAR(var / k, 1.0, 0.3);
   // Independent bins: no information adjustment.
@@ -165,6 +166,45 @@ TEST(AzimuthEstimator, HannFramesCarryFewerEffectiveDegreesOfFreedom) {
   EXPECT_GT(est.fixedDirectionShape(), 0.4 * k);
   std::vector<float> x(2 * est.windowFrames(), 0.01f);
   EXPECT_NEAR(est.process(x.data(), est.windowFrames()).information_scale, est.fixedDirectionShape() / k, 1e-12);
+}
+
+// The null law is simulated in the STFT domain (band coefficients drawn from their exact
+// Gaussian law); the statistic process() computes from time-domain noise, with the true noise
+// variance, must follow it: mean and variance of 2000 windows against the calibrated law's,
+// within 4 standard errors (the calibration's own 2000 windows included). And the calibration is
+// deterministic: a second estimator gets the same law, another seed a different one.
+TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) {
+  const double fs = kemar().sampleRate(), std = 0.01;
+  LikelihoodParams p;
+  p.initial_noise_variance = std * std;
+  p.noise_adaptation = 1e-12;  // keep the true variance
+  AzimuthEstimator est(kemar(), fs, p);
+  const size_t windows = 2000;
+  std::mt19937_64 rng(5);
+  std::normal_distribution<float> normal(0.0f, static_cast<float>(std));
+  std::vector<float> x(2 * est.windowFrames());
+  double sum = 0.0, sum2 = 0.0;
+  for (size_t w = 0; w < windows; ++w) {
+    for (float& v : x) v = normal(rng);
+    const double t = est.process(x.data(), est.windowFrames()).statistic;
+    sum += t;
+    sum2 += t * t;
+  }
+  const double mean = sum / windows, var = sum2 / windows - mean * mean;
+  const double law_mean = est.nullLocation() + est.nullShape() * est.nullScale(),
+               law_var = est.nullShape() * est.nullScale() * est.nullScale();
+  const double se_mean = std::sqrt(2.0 * law_var / windows), se_var = law_var * std::sqrt(2.0 * 2.0 / windows);
+  EXPECT_NEAR(mean, law_mean, 4.0 * se_mean);
+  EXPECT_NEAR(var, law_var, 4.0 * se_var);
+  // The maximum over directions lies well above a fixed direction's law (mean K).
+  EXPECT_GT(law_mean, est.fixedDirectionShape() * est.fixedDirectionScale() + 5.0);
+
+  AzimuthEstimator again(kemar(), fs, p);
+  EXPECT_EQ(again.nullLocation(), est.nullLocation());
+  EXPECT_EQ(again.nullShape(), est.nullShape());
+  EXPECT_EQ(again.nullScale(), est.nullScale());
+  p.calibration_seed += 1;
+  EXPECT_NE(AzimuthEstimator(kemar(), fs, p).nullShape(), est.nullShape());
 }
 
 // On noise alone the detector fires at its false-alarm rate (within a factor 2), with the

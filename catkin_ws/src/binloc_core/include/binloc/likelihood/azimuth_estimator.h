@@ -22,7 +22,8 @@
 // fixed-direction law matches the exact mean and variance of C under noise only (computed from
 // the window) with a gamma law (Satterthwaite), which reduces to Gamma(K, 1) for a rectangular
 // window without overlap. The detector's statistic is C at the BEST direction, a maximum over
-// directions, whose law is calibrated at construction (see calibrateNullLaw).
+// directions, whose law is calibrated at construction (see calibrateNullLaw): a gamma law
+// shifted to match its first three moments.
 #include <complex>
 #include <cstddef>
 #include <vector>
@@ -32,6 +33,7 @@
 
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/likelihood/params.h"
+#include "binloc/likelihood/stft_noise_law.h"
 
 namespace binloc {
 
@@ -44,7 +46,8 @@ struct WindowResult {
   bool valid = false;      ///< false: non-finite samples or a silent (all-zero) window; the
                            ///< likelihood is then flat, no peaks, inactive, noise kept
   bool active = false;     ///< statistic > threshold: a source is present
-  double statistic = 0.0;  ///< C(best azimuth) in units of the noise variance per bin
+  double statistic = 0.0;  ///< C(best azimuth) in units of the noise variance per bin, on the
+                           ///< frame grid (before the interaural realignment)
   double threshold = 0.0;  ///< detection threshold on the statistic (false-alarm rate)
   double noise_variance = 0.0;  ///< current noise variance per ear, sample units (after update)
   /// K_eff / K <= 1: the window and the overlap correlate the K (t,f) bins, which carry the
@@ -76,7 +79,9 @@ class AzimuthEstimator {
   size_t framesPerWindow() const { return stft_frames_; }
   /// Start of the first frame in the window, samples (room for the interaural realignment).
   size_t frameMargin() const { return margin_; }
-  /// Gamma law (shape, scale) of the statistic under noise only, calibrated at construction.
+  /// Law of the statistic under noise only, calibrated at construction: location +
+  /// Gamma(shape, scale) (Pearson type III: mean location + shape scale, variance shape scale^2).
+  double nullLocation() const { return null_location_; }
   double nullShape() const { return null_shape_; }
   double nullScale() const { return null_scale_; }
   /// Analytic gamma law of the energy captured by one FIXED direction under noise only
@@ -89,9 +94,10 @@ class AzimuthEstimator {
 
  private:
   double analyse(const float* interleaved_stereo, int shift);
-  double analyseAligned(const float* interleaved_stereo, Eigen::Index& best);
-  void computeFixedDirectionLaw();
-  void calibrateNullLaw();
+  double realign(const float* interleaved_stereo, Eigen::Index& best, double total);
+  void addFrame(int shift);
+  void computeFixedDirectionLaw(const StftNoiseLaw& law);
+  void calibrateNullLaw(const StftNoiseLaw& law);
   void findPeaks();
 
   LikelihoodParams params_;
@@ -110,7 +116,7 @@ class AzimuthEstimator {
   Eigen::VectorXd cross_spectra_;  ///< per-window sums over frames, 4 * bins()
   Eigen::VectorXd residual_;       ///< per direction
   std::vector<size_t> peak_index_;  ///< scratch for peak search, capacity = grid size
-  std::vector<std::complex<double>> left_bins_;  ///< one frame's left-ear band bins
+  std::vector<std::complex<double>> left_bins_, right_bins_;  ///< one frame's band bins per ear
   std::vector<double> itd_samples_;               ///< per grid direction
   int max_shift_ = 0, alignment_ = 0;
   size_t margin_ = 0;                             ///< frame grid offset, samples
@@ -118,7 +124,7 @@ class AzimuthEstimator {
   size_t rotation_stride_ = 1;
 
   double fixed_shape_ = 0.0, fixed_scale_ = 1.0;
-  double null_shape_ = 0.0, null_scale_ = 1.0, threshold_ = 0.0;
+  double null_location_ = 0.0, null_shape_ = 0.0, null_scale_ = 1.0, threshold_ = 0.0;
   double noise_variance_bin_ = 0.0;  ///< <= 0: not yet initialised
   WindowResult result_;
 };

@@ -21,7 +21,7 @@ struct LikelihoodParams {
   size_t frame_length = 1500;
   size_t hop = 669;
   /// Realign the two ears' frames by the ITD of a first-pass best direction before the final
-  /// likelihood (see AzimuthEstimator::analyseAligned); the frames then keep half the largest
+  /// likelihood (see AzimuthEstimator::realign); the frames then keep half the largest
   /// ITD (~15 samples for KEMAR) free at each end of the window, hence 1500 + 669 + 2 x 15 +
   /// slack = 2205.
   bool interaural_alignment = true;
