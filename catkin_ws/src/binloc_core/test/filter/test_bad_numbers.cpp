@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <limits>
+#include <ostream>
 #include <random>
 
 #include "binloc/common/angles.h"
@@ -115,6 +116,8 @@ const Corruption kCorruptions[] = {
     {"infinite weight", [](GmSrUkf& f, int i) { Inject::logWeight(f, i) = kInf; }},
 };
 
+void PrintTo(const Corruption& c, std::ostream* os) { *os << c.name; }
+
 class CorruptHypothesis : public ::testing::TestWithParam<Corruption> {};
 
 TEST_P(CorruptHypothesis, IsDroppedAtUpdateAndTheOthersUpdateAsIfItNeverExisted) {
@@ -193,6 +196,8 @@ const BadComponent kBadComponents[] = {
     {"NaN_weight", {-0.2, 0.05, kNaN}},
     {"Inf_weight", {-0.2, 0.05, kInf}},
 };
+
+void PrintTo(const BadComponent& c, std::ostream* os) { *os << c.name; }
 
 class BadMeasurement : public ::testing::TestWithParam<BadComponent> {};
 
