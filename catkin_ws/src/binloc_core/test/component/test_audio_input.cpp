@@ -1,8 +1,12 @@
-// The audio in port: windows from the chunk stream, their timestamps, and loss detection.
+// The audio in port: windows from the chunk stream, their timestamps, loss detection, and the
+// non-finite samples it counts and marks.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "binloc/component/audio_input.h"
 
@@ -82,4 +86,38 @@ TEST(AudioAccumulator, AnXrunOrARestartedIndexIsAGap) {
   EXPECT_FALSE(acc.ingest(*chunk(0, 10, 3), gap));
   EXPECT_NE(std::string(gap.detail).find("went back from 20 to 0"), std::string::npos) << gap.detail;
   EXPECT_EQ(acc.gaps(), 2u);
+}
+
+TEST(AudioAccumulator, CountsNonFiniteSamplesAndMarksTheWindowsHoldingThem) {
+  AudioAccumulator acc(kRate, 25);
+  Exception gap;
+  std::vector<float> w(50);
+  auto c = chunk(0, 30);
+  c->samples[2 * 4] = std::numeric_limits<float>::quiet_NaN();       // frame 4, left
+  c->samples[2 * 4 + 1] = std::numeric_limits<float>::infinity();    // frame 4, right
+  ASSERT_TRUE(acc.ingest(*c, gap));
+  EXPECT_EQ(acc.nonFiniteChunks(), 1u);
+  EXPECT_EQ(acc.nonFiniteSamples(), 2u);
+  acc.takeWindow(w.data());  // frames 5..29: the bad frame 4 is just outside
+  EXPECT_FALSE(acc.lastWindowNonFinite());
+
+  c = chunk(30, 10);
+  c->samples[2 * 9 + 1] = -std::numeric_limits<float>::infinity();  // frame 39, right
+  ASSERT_TRUE(acc.ingest(*c, gap));
+  acc.takeWindow(w.data());  // frames 15..39
+  EXPECT_TRUE(acc.lastWindowNonFinite());
+  EXPECT_TRUE(std::isinf(w[2 * 24 + 1]));  // kept as they are: stage 1 refuses the window
+  ASSERT_TRUE(acc.ingest(*chunk(40, 24), gap));
+  acc.takeWindow(w.data());  // frames 39..63: still holds frame 39
+  EXPECT_TRUE(acc.lastWindowNonFinite());
+  ASSERT_TRUE(acc.ingest(*chunk(64, 1), gap));
+  acc.takeWindow(w.data());  // frames 40..64
+  EXPECT_FALSE(acc.lastWindowNonFinite());
+  EXPECT_EQ(acc.nonFiniteChunks(), 2u);
+  EXPECT_EQ(acc.nonFiniteSamples(), 3u);
+
+  // A restarted stream forgets the old marks (its indices may be lower).
+  EXPECT_FALSE(acc.ingest(*chunk(0, 30), gap));
+  acc.takeWindow(w.data());
+  EXPECT_FALSE(acc.lastWindowNonFinite());
 }

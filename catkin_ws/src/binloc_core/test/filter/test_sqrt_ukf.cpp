@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
+#include <utility>
 
 #include "binloc/filter/sqrt_ukf.h"
 
@@ -165,4 +167,63 @@ TEST(SqrtUkf, BearingInnovationIsWrapped) {
   const double theta = std::atan2(g.mean.y(), g.mean.x());
   EXPECT_LT(theta, 0.0);
   EXPECT_NEAR(theta, z, 1e-2);
+}
+
+TEST(SqrtUkf, CholUpdateRefusesSingularFactorsAndNonFiniteNumbers) {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  Eigen::Matrix2d singular = Eigen::Matrix2d::Identity();
+  singular(1, 1) = 0.0;
+  Eigen::Matrix2d l = singular;
+  EXPECT_FALSE(cholUpdate(l, Eigen::Vector2d(0.3, 0.4), 1.0));
+  l = Eigen::Matrix2d::Identity();
+  EXPECT_FALSE(cholUpdate(l, Eigen::Vector2d(nan, 0.0), 1.0));
+  l = Eigen::Matrix2d::Identity();
+  EXPECT_FALSE(cholUpdate(l, Eigen::Vector2d(0.0, inf), 1.0));
+  l = Eigen::Matrix2d::Identity();
+  l(1, 0) = nan;
+  EXPECT_FALSE(cholUpdate(l, Eigen::Vector2d(0.1, 0.1), 1.0));
+}
+
+TEST(SqrtUkf, UsableMeansFiniteTriangularPositiveAndInDoubleRange) {
+  SqrtGaussian2 g;
+  g.mean << 1.0, 2.0;
+  g.sqrt_cov << 0.5, 0.0, 0.1, 0.3;
+  EXPECT_TRUE(isUsable(g));
+  SqrtGaussian2 b = g;
+  b.mean.x() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(isUsable(b));
+  b = g;
+  b.sqrt_cov(1, 1) = 0.0;  // singular
+  EXPECT_FALSE(isUsable(b));
+  b = g;
+  b.sqrt_cov(0, 0) = -0.5;  // the factor's diagonal is positive by convention
+  EXPECT_FALSE(isUsable(b));
+  b = g;
+  b.sqrt_cov(0, 1) = 0.2;  // not lower-triangular
+  EXPECT_FALSE(isUsable(b));
+  b = g;
+  b.sqrt_cov = 1e-80 * Eigen::Matrix2d::Identity();  // det P = 1e-320: denormal
+  EXPECT_FALSE(isUsable(b));
+  b.sqrt_cov = 1e-70 * Eigen::Matrix2d::Identity();  // det P = 1e-280: fine
+  EXPECT_TRUE(isUsable(b));
+  b.sqrt_cov = 1e155 * Eigen::Matrix2d::Identity();  // P = 1e310: overflows
+  EXPECT_FALSE(isUsable(b));
+}
+
+TEST(SqrtUkf, AnUndefinedInnovationLeavesTheGaussianUntouched) {
+  const UnscentedWeights w = UnscentedWeights::make(1.0, 0.0, 1.0);
+  SqrtGaussian2 g;
+  g.mean << 2.0, 1.0;
+  g.sqrt_cov << 0.3, 0.0, 0.1, 0.2;
+  const SqrtGaussian2 before = g;
+  for (const auto& zr : {std::make_pair(std::nan(""), 1e-3), std::make_pair(0.4, std::nan("")),
+                         std::make_pair(0.4, std::numeric_limits<double>::infinity())}) {
+    const ScalarUpdate u = sqrtUkfUpdate(g, w, bearing, zr.first, zr.second);
+    EXPECT_FALSE(u.innovation_ok);
+    EXPECT_FALSE(u.ok);
+    EXPECT_EQ(g.mean, before.mean);
+    EXPECT_EQ(g.sqrt_cov, before.sqrt_cov);
+  }
+  const ScalarUpdate u = sqrtUkfUpdate(g, w, bearing, 0.4, 1e-3);
+  EXPECT_TRUE(u.innovation_ok && u.ok);
 }
