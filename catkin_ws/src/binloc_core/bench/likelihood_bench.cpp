@@ -21,7 +21,9 @@
 // the analysis band [500, 1500] Hz. Then std(theta) >= std(tau) / |dITD/dtheta|, with the ITD
 // slope taken from the HRTF set's interaural delays (central difference over +-2 deg). This
 // bound uses the delay cue only; the estimator also uses level differences, so it may go
-// below it (ratio < 1), notably where the ITD slope is small.
+// below it (ratio < 1), notably where the ITD slope is small. Counters crb_full_deg and
+// ratio_full: the bound of every cue of the HRTF model (Whittle's, azimuth_crb.h), which no
+// unbiased estimator can beat (ratio_full >= 1 up to the Monte Carlo error).
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -29,6 +31,7 @@
 #include <benchmark/benchmark.h>
 
 #include "binloc/common/angles.h"
+#include "binloc/likelihood/azimuth_crb.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/render/binaural_renderer.h"
 
@@ -108,6 +111,11 @@ void BM_AzimuthSpread(benchmark::State& state) {
   state.counters["rms_deg"] = rms;
   state.counters["crb_deg"] = crb;
   state.counters["ratio"] = rms / crb;
+  const double full = rad2deg(azimuthCrb(kemar(), truth, [&reference](double f) { return reference.spectralDensity(f); },
+                                         2.0 * ren.noiseStd() * ren.noiseStd() / fs, est.windowFrames() / fs,
+                                         params.band_low_hz, params.band_high_hz));
+  state.counters["crb_full_deg"] = full;
+  state.counters["ratio_full"] = rms / full;
 }
 BENCHMARK(BM_AzimuthSpread)
     ->ArgsProduct({{0, 10, 20}, {0, 30, 60}})

@@ -10,6 +10,7 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "binloc/common/angles.h"
+#include "binloc/hrtf/real_dft.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -75,8 +76,25 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
 
   const size_t k = bins(), grid = hrtf.size();
   weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
+  corrected_ = params_.window == StftWindow::Hann;  // the exact w', w'' spectra below need Hann
+  model_.resize(6 * grid * k);
+  std::vector<double> ramp(hrtf.taps()), ramp2(hrtf.taps());
   for (size_t g = 0; g < grid; ++g) {
     const HrtfBins h = hrtf.frequencyResponse(g, n, bin_lo_, bin_hi_);
+    // H_m = sum_l l^m h(l) e^{-j w l}, the time-weighted HRIRs' responses (model correction).
+    for (int ear = 0; ear < 2; ++ear) {
+      const std::vector<float>& hrir = ear == 0 ? hrtf.left(g) : hrtf.right(g);
+      for (size_t l = 0; l < ramp.size(); ++l) {
+        ramp[l] = static_cast<double>(l) * hrir[l];
+        ramp2[l] = static_cast<double>(l) * ramp[l];
+      }
+      const std::vector<cd> h1 = realDft(ramp.data(), ramp.size(), n), h2 = realDft(ramp2.data(), ramp2.size(), n);
+      for (size_t f = 0; f < k; ++f) {
+        model_[(6 * g + ear) * k + f] = ear == 0 ? h.left[f] : h.right[f];
+        model_[(6 * g + 2 + ear) * k + f] = h1[bin_lo_ + f];
+        model_[(6 * g + 4 + ear) * k + f] = h2[bin_lo_ + f];
+      }
+    }
     for (size_t f = 0; f < k; ++f) {
       const double norm2 = std::norm(h.left[f]) + std::norm(h.right[f]);
       const cd c = h.right[f] * std::conj(h.left[f]) / norm2;
@@ -92,6 +110,12 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   peak_index_.reserve(grid);
   left_bins_.assign(k, 0.0);
   right_bins_.assign(k, 0.0);
+  blend_.assign(6 * k, 0.0);
+  for (int ear = 0; ear < 2; ++ear) {
+    band_[ear].assign(stft_frames_ * k, 0.0);
+    slope_[ear].assign(stft_frames_ * k, 0.0);
+    curvature_[ear].assign(stft_frames_ * k, 0.0);
+  }
   rotation_stride_ = static_cast<size_t>(2 * max_shift_ + 1);
   for (size_t f = 0; f < k; ++f)
     for (int d = -max_shift_; d <= max_shift_; ++d)
@@ -176,7 +200,7 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
           left_bins_[f] = cd(coefficients(b, 2 * w), coefficients(half + b, 2 * w));
           right_bins_[f] = cd(coefficients(b, 2 * w + 1), coefficients(half + b, 2 * w + 1));
         }
-        addFrame(0);
+        addFrame(left_bins_.data(), right_bins_.data(), 0);
       }
       spectra.col(w) = cross_spectra_;
     }
@@ -201,15 +225,15 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
   threshold_ = null_location_ + null_scale_ * gammaUpperQuantile(null_shape_, params_.false_alarm_rate);
 }
 
-// Adds one frame's band bins (left_bins_, right_bins_) to the cross-spectral sums: S_LL, S_RR
-// and S_LR = Y_L conj(Y_R) rotated by the realignment `shift` (see analyse).
-void AzimuthEstimator::addFrame(int shift) {
+// Adds one frame's band bins of both ears to the cross-spectral sums: S_LL, S_RR and
+// S_LR = Y_L conj(Y_R) rotated by the realignment `shift` (see analyse).
+void AzimuthEstimator::addFrame(const cd* left, const cd* right, int shift) {
   const size_t k = bins();
   const size_t column = static_cast<size_t>(shift + max_shift_);
   for (size_t f = 0; f < k; ++f) {
-    const cd lr = left_bins_[f] * std::conj(right_bins_[f]) * rotation_[f * rotation_stride_ + column];
-    cross_spectra_[static_cast<Eigen::Index>(f)] += std::norm(left_bins_[f]);
-    cross_spectra_[static_cast<Eigen::Index>(k + f)] += std::norm(right_bins_[f]);
+    const cd lr = left[f] * std::conj(right[f]) * rotation_[f * rotation_stride_ + column];
+    cross_spectra_[static_cast<Eigen::Index>(f)] += std::norm(left[f]);
+    cross_spectra_[static_cast<Eigen::Index>(k + f)] += std::norm(right[f]);
     cross_spectra_[static_cast<Eigen::Index>(2 * k + f)] += lr.real();
     cross_spectra_[static_cast<Eigen::Index>(3 * k + f)] += lr.imag();
   }
@@ -220,23 +244,135 @@ void AzimuthEstimator::addFrame(int shift) {
 // `shift` d realigns the ears: the left frames start floor(d/2) samples earlier and the right
 // ones d - floor(d/2) later than the frame grid, and S_LR is rotated by e^{j w d} so that the
 // model (H_L, H_R) still applies (Y_L ~ H_L e^{-j w a} S, Y_R ~ H_R e^{j w b} S, a + b = d).
+// One FFT of the unwindowed frame R gives both band spectra the model correction needs: the
+// periodic Hann window w = 1/2 - (e^{j2pi i/N} + e^{-j2pi i/N})/4 has Y(k) = R(k)/2 -
+// (R(k-1) + R(k+1))/4 exactly, and its slope w' = (pi/N) sin(2 pi i/N) has
+// Y'(k) = (pi/N) (R(k-1) - R(k+1)) / 2j, and w'' = (2 pi^2/N^2) cos(2 pi i/N) has
+// Y''(k) = (pi/N)^2 (R(k-1) + R(k+1)). All three are kept per frame (band_, slope_, curvature_).
 double AzimuthEstimator::analyse(const float* x, int shift) {
   const size_t n = params_.frame_length, k = bins();
   const int left_offset = -static_cast<int>(std::floor(shift / 2.0)), right_offset = shift + left_offset;
+  const cd slope_gain(0.0, -0.5 * kPi / static_cast<double>(n));  // (pi/N) / 2j
+  const double curvature_gain = kPi * kPi / static_cast<double>(n * n);
   cross_spectra_.setZero();
   for (size_t t = 0; t < stft_frames_; ++t) {
     const long base = static_cast<long>(margin_ + t * params_.hop);
     for (int ear = 0; ear < 2; ++ear) {
       const float* frame_start = x + 2 * (base + (ear == 0 ? left_offset : right_offset));
-      for (size_t i = 0; i < n; ++i) frame_[i] = window_[i] * frame_start[2 * i + ear];
+      for (size_t i = 0; i < n; ++i) frame_[i] = frame_start[2 * i + ear];
       fftw_execute(plan_);
-      std::vector<cd>& bins = ear == 0 ? left_bins_ : right_bins_;
-      for (size_t f = 0; f < k; ++f) bins[f] = cd(spectrum_[bin_lo_ + f][0], spectrum_[bin_lo_ + f][1]);
+      const auto bin = [this](size_t b) { return cd(spectrum_[b][0], spectrum_[b][1]); };
+      cd* y = band_[ear].data() + t * k;
+      cd* slope = slope_[ear].data() + t * k;
+      cd* curvature = curvature_[ear].data() + t * k;
+      for (size_t f = 0; f < k; ++f) {
+        const size_t b = bin_lo_ + f;
+        if (corrected_) {
+          y[f] = 0.5 * bin(b) - 0.25 * (bin(b - 1) + bin(b + 1));
+          slope[f] = slope_gain * (bin(b - 1) - bin(b + 1));
+          curvature[f] = curvature_gain * (bin(b - 1) + bin(b + 1));
+        } else {
+          y[f] = bin(b);
+        }
+      }
     }
-    addFrame(shift);
+    addFrame(band_[0].data() + t * k, band_[1].data() + t * k, shift);
   }
   residual_.noalias() = weights_ * cross_spectra_;
   return cross_spectra_.head(static_cast<Eigen::Index>(2 * k)).sum();
+}
+
+// The per-bin model Y = H S is the zeroth order of the windowed convolution: with the frame
+// window w and the HRIR h, w(i) = w(i - l) + l w'(i - l) + l^2/2 w''(i - l) + ... gives
+//   Y = H A + H_1 B + H_2 C / 2 + ...,   H_m = sum_l l^m h(l) e^{-j w l},
+// A, B, C the source's spectra under w, w', w''. The higher orders bias the argmax where the
+// likelihood is flat, near the interaural axis (noise-free: up to 2.7 deg at 85-87 deg with
+// the zeroth order, 1.2 deg with the first, 0.8 deg with the second). The spectra of the data
+// under w' and w'' are Y' ~ H B + H_1 C and Y'' ~ H C, so for each direction C and then B are
+// estimated by least squares (as S is), the data corrected to Y - H_1 B - H_2 C / 2, and the
+// residual orthogonal to H evaluated. The frames realigned by `shift` d (left a earlier, right b
+// later) see the effective HRIRs h_L(l - a) and h_R(l + b), whose H_m follow from the binomial
+// expansion of (l -+ shift)^m; all responses are taken times e^{j w a}, a common factor. A
+// common delay of both ears (the propagation) changes the H_m by multiples of lower orders,
+// which leaves the residual unchanged, so the HRIRs' time origin does not matter.
+double AzimuthEstimator::correctedResidual(const cd* h, int shift) const {
+  const size_t k = bins(), column = static_cast<size_t>(shift + max_shift_);
+  const double a = std::floor(shift / 2.0), b = shift - a;  // left frames a earlier, right b later
+  double sum = 0.0;
+  for (size_t f = 0; f < k; ++f) {
+    const cd rotation = rotation_[f * rotation_stride_ + column];
+    const cd hl = h[f], hr = h[k + f], h1l = h[2 * k + f], h1r = h[3 * k + f], h2l = h[4 * k + f], h2r = h[5 * k + f];
+    // Responses of the shifted frames' effective HRIRs h_L(l - a), h_R(l + b), times e^{j w a}.
+    const cd u_left = hl, u_right = hr * rotation;
+    const cd v_left = h1l + a * hl, v_right = (h1r - b * hr) * rotation;
+    const cd q_left = h2l + 2.0 * a * h1l + a * a * hl, q_right = (h2r - 2.0 * b * h1r + b * b * hr) * rotation;
+    const double norm2 = std::norm(u_left) + std::norm(u_right);
+    for (size_t t = 0; t < stft_frames_; ++t) {
+      const size_t i = t * k + f;
+      const cd c = (std::conj(u_left) * curvature_[0][i] + std::conj(u_right) * curvature_[1][i]) / norm2;
+      const cd slope_left = slope_[0][i] - v_left * c, slope_right = slope_[1][i] - v_right * c;
+      const cd s1 = (std::conj(u_left) * slope_left + std::conj(u_right) * slope_right) / norm2;
+      const cd z_left = band_[0][i] - v_left * s1 - 0.5 * q_left * c, z_right = band_[1][i] - v_right * s1 - 0.5 * q_right * c;
+      sum += std::norm(z_left * u_right - z_right * u_left) / norm2;
+    }
+  }
+  return sum;
+}
+
+// Residual of the corrected model at fraction mu in [-1, 1] between grid direction `centre` and
+// its neighbour on mu's side: every response blended linearly, as the renderer and the HRTF
+// grid's own interpolation blend HRIRs between grid points.
+double AzimuthEstimator::blendedResidual(size_t centre, double mu) {
+  const size_t grid = result_.azimuth.size(), block = 6 * bins();
+  const size_t other = static_cast<size_t>(static_cast<long>(centre + grid) + (mu < 0.0 ? -1 : 1)) % grid;
+  const double w = std::abs(mu);
+  const cd* a = model_.data() + centre * block;
+  const cd* b = model_.data() + other * block;
+  for (size_t i = 0; i < block; ++i) blend_[i] = (1.0 - w) * a[i] + w * b[i];
+  return correctedResidual(blend_.data(), alignment_);
+}
+
+// Refined argmax on the corrected likelihood. A descent over grid neighbours of the zeroth-order
+// argmax `best` (the correction moves the peak by a grid step or two), then, on each side of
+// the minimum grid point, the parabola through it, the blended model half a step away and the
+// neighbour, and the lower of the two parabolas' minima within their side. Not one parabola
+// through three grid points: the grid interpolates measured directions (every 5 deg for KEMAR)
+// and blends between grid points, so the likelihood is smooth between grid points but has kinks
+// at them, where a three-point parabola put the peak 0.2 to 0.4 deg off. Returns the azimuth, rad.
+double AzimuthEstimator::refineCorrected(size_t best) {
+  const WindowResult& r = result_;
+  const size_t grid = r.azimuth.size();
+  const auto at = [grid](size_t g, long step) { return static_cast<size_t>(static_cast<long>(g + grid) + step) % grid; };
+  const auto residual = [this](size_t g) { return correctedResidual(model_.data() + 6 * bins() * g, alignment_); };
+  size_t centre = best;
+  double left = residual(at(centre, -1)), mid = residual(centre), right = residual(at(centre, 1));
+  for (int moves = 0; moves < 8 && (left < mid || right < mid); ++moves) {
+    const long step = left < right ? -1 : 1;
+    centre = at(centre, step);
+    if (step < 0) {
+      right = mid;
+      mid = left;
+      left = residual(at(centre, -1));
+    } else {
+      left = mid;
+      mid = right;
+      right = residual(at(centre, 1));
+    }
+  }
+  double best_offset = 0.0, best_value = mid;
+  for (const double side : {-1.0, 1.0}) {
+    // y(x) = a x^2 + b x + mid through x = 0, 1/2, 1 (in steps towards `side`).
+    const double half = blendedResidual(centre, 0.5 * side), end = side < 0.0 ? left : right;
+    const double a = 2.0 * mid + 2.0 * end - 4.0 * half, b = end - mid - a;
+    const double x = a > 0.0 ? std::clamp(-b / (2.0 * a), 0.0, 1.0) : (end < mid ? 1.0 : 0.0);
+    const double value = (a * x + b) * x + mid;
+    if (value < best_value) {
+      best_value = value;
+      best_offset = side * x;
+    }
+  }
+  const double step = grid > 1 ? wrapAngle(r.azimuth[1] - r.azimuth[0]) : 0.0;
+  return wrapAngle(r.azimuth[centre] + best_offset * step);
 }
 
 // The per-bin model Y = H S holds for frames much longer than the delays involved; its error
@@ -307,8 +443,9 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   const size_t b = static_cast<size_t>(best);
   const double step = r.azimuth.size() > 1 ? wrapAngle(r.azimuth[1] - r.azimuth[0]) : 0.0;
   const double off = parabolicOffset(r.log_likelihood[(b + grid - 1) % grid], 0.0, r.log_likelihood[(b + 1) % grid]);
-  r.best_azimuth = wrapAngle(r.azimuth[b] + off * step);
+  r.best_azimuth = corrected_ ? refineCorrected(b) : wrapAngle(r.azimuth[b] + off * step);
   findPeaks();
+  if (!r.peak_azimuth.empty()) r.peak_azimuth[0] = r.best_azimuth;  // the strongest peak is b's
 
   // Activity: energy captured by the best direction against its noise-only gamma law.
   r.statistic = captured / noise_variance_bin_;

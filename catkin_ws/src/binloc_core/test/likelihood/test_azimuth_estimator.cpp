@@ -1,5 +1,6 @@
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "binloc/common/angles.h"
+#include "binloc/likelihood/azimuth_crb.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/render/binaural_renderer.h"
@@ -37,47 +39,85 @@ void feedNoise(AzimuthEstimator& est, double std, size_t windows, uint64_t seed,
 
 // Static band-limited noise sources (the paper's: 1 kHz centre, 1 kHz wide) all round the head
 // at SNR 20 dB, off the grid: the refined argmax is within 2 deg of the truth or of its
-// front/back mirror, and the truth is one of the two main peaks. Within 10 deg of the
-// interaural axis this does not hold and those directions get a 5 deg bound instead: there the
-// ITD flattens out (its slope vanishes near 95 deg) while the interaural delay is largest, so
-// the STFT model's own error (Y = H S per bin holds only for frames much longer than the
-// delay) dominates: noise-free, the spread at 82.7 deg is 0.6 deg RMS and up to 1.2 deg, and at
-// 20 dB 1.7 deg RMS and up to 3.7 deg (bench/likelihood_bench.cpp measures it).
+// front/back mirror, and the truth is one of the two main peaks. Near the interaural axis no
+// estimator can do that in one window: the interaural delay stops changing with azimuth and the
+// Cramer-Rao bound of the azimuth (all cues, azimuth_crb.h) rises to 1.8-2.1 deg between 86 and
+// 90 deg for this source at 1.5 m, so a 2 deg bound is one standard deviation there. The bound
+// is therefore 2 deg or three times the bound, whichever is larger: 2 deg everywhere except,
+// of the directions below, +-82.5 deg (2.2 deg), +-87.5 deg (5.6 deg) and +-92.5 deg (3.5 deg).
+// Where truth and mirror lie within twice the bound of each other the front/back pair is a
+// single peak, which then stands for both.
 void expectFound(const WindowResult& r, double truth, double bound, int* direct) {
   const double deg = rad2deg(truth);
   ASSERT_TRUE(r.valid);
   EXPECT_TRUE(r.active) << deg;
-  const double err = std::min(degDiff(r.best_azimuth, truth), degDiff(r.best_azimuth, frontBackMirror(truth)));
+  const double mirror = frontBackMirror(truth);
+  const double err = std::min(degDiff(r.best_azimuth, truth), degDiff(r.best_azimuth, mirror));
   EXPECT_LT(err, bound) << "truth " << deg << " best " << rad2deg(r.best_azimuth);
   ASSERT_GE(r.peak_azimuth.size(), 1u);
   EXPECT_DOUBLE_EQ(r.peak_azimuth[0], r.best_azimuth);
-  double near = degDiff(r.peak_azimuth[0], truth);
-  if (r.peak_azimuth.size() > 1) near = std::min(near, degDiff(r.peak_azimuth[1], truth));
+  const bool one_peak = degDiff(truth, mirror) < 2.0 * bound;
+  const auto distance = [&](double peak) {
+    return one_peak ? std::min(degDiff(peak, truth), degDiff(peak, mirror)) : degDiff(peak, truth);
+  };
+  double near = distance(r.peak_azimuth[0]);
+  if (r.peak_azimuth.size() > 1) near = std::min(near, distance(r.peak_azimuth[1]));
   EXPECT_LT(near, bound) << "truth " << deg << " peaks " << rad2deg(r.peak_azimuth[0]) << " "
                          << (r.peak_azimuth.size() > 1 ? rad2deg(r.peak_azimuth[1]) : NAN);
   *direct += degDiff(r.best_azimuth, truth) < bound;
 }
 
 TEST(AzimuthEstimator, FindsStaticSourcesAllRoundAtSnr20) {
-  const double fs = kemar().sampleRate();
+  const double fs = kemar().sampleRate(), distance = 1.5;
   AzimuthEstimator est(kemar(), fs);
   RendererParams rp;
   rp.snr_db = 20.0;
-  int direct = 0, windows = 0;
+  const BandNoiseSource spectrum(fs, 1000, 1000, 0);
+  const auto source_psd = [&spectrum, distance](double f) { return spectrum.spectralDensity(f) / (distance * distance); };
+  int direct = 0, windows = 0, widened = 0;
   for (double deg = -177.3; deg < 180.0; deg += 5.0) {
     const double truth = deg2rad(deg);
-    const bool lateral = std::abs(90.0 - std::abs(deg)) < 10.0;
     rp.noise_seed = static_cast<uint64_t>(deg + 1000);
     BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 11), rp);
+    const double crb = rad2deg(azimuthCrb(kemar(), truth, source_psd, 2.0 * ren.noiseStd() * ren.noiseStd() / fs,
+                                          est.windowFrames() / fs, est.params().band_low_hz, est.params().band_high_hz));
+    const double bound = std::max(2.0, 3.0 * crb);
+    widened += bound > 2.0;
     std::vector<float> x(2 * est.windowFrames());
     for (int w = 0; w < 2; ++w) {
-      ren.render(at(truth, 1.5), at(truth, 1.5), x.data(), est.windowFrames());
-      expectFound(est.process(x.data(), est.windowFrames()), truth, lateral ? 5.0 : 2.0, &direct);
+      ren.render(at(truth, distance), at(truth, distance), x.data(), est.windowFrames());
+      expectFound(est.process(x.data(), est.windowFrames()), truth, bound, &direct);
       ++windows;
     }
   }
+  EXPECT_EQ(widened, 6);  // only the six directions nearest the axis
   // The pinna makes the true side the stronger peak more often than not.
   EXPECT_GT(direct, windows / 2);
+}
+
+// Without noise the refined argmax is off only by the STFT model's error, which the
+// second-order correction (AzimuthEstimator::correctedResidual) keeps small where the zeroth-
+// order model Y = H S was worst: near the interaural axis (up to 2.7 deg at 85-87 deg before,
+// 0.8 deg after) and at the measured directions every 5 deg, where the grid's interpolation has
+// kinks that biased a three-point parabola by 0.2-0.4 deg (now 0.1 deg at 70 and 75 deg).
+TEST(AzimuthEstimator, RefinedArgmaxIsAccurateWithoutNoise) {
+  const double fs = kemar().sampleRate();
+  LikelihoodParams p;
+  p.calibration_windows = 100;
+  AzimuthEstimator est(kemar(), fs, p);
+  RendererParams rp;
+  rp.snr_db = std::numeric_limits<double>::infinity();
+  std::vector<float> x(2 * est.windowFrames());
+  for (double deg : {20.0, 45.0, 60.0, 70.0, 75.0, 85.0, 86.5, 88.0, -87.0, -60.0}) {
+    const double truth = deg2rad(deg), bound = std::abs(deg) < 84.0 ? 0.15 : 1.0;
+    BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 11), rp);
+    for (int w = 0; w < 4; ++w) {
+      ren.render(at(truth, 1.5), at(truth, 1.5), x.data(), est.windowFrames());
+      const double best = est.process(x.data(), est.windowFrames()).best_azimuth;
+      EXPECT_LT(std::min(degDiff(best, truth), degDiff(best, frontBackMirror(truth))), bound)
+          << "truth " << deg << " best " << rad2deg(best);
+    }
+  }
 }
 
 // The likelihood equals an independent brute-force computation: naive DFT of the Hann-windowed

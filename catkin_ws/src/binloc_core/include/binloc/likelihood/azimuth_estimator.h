@@ -40,8 +40,10 @@ namespace binloc {
 struct WindowResult {
   std::vector<double> azimuth;          ///< grid azimuths, rad (the HRTF grid)
   std::vector<double> log_likelihood;   ///< L(theta) on the grid, shifted so that its max is 0
-  double best_azimuth = 0.0;            ///< argmax of L, refined between grid points, rad
-  std::vector<double> peak_azimuth;     ///< local maxima of L (refined), strongest first, rad
+  /// Argmax of L refined between grid points, rad: for the Hann window on L of the STFT model
+  /// corrected to second order in the HRIR length (see AzimuthEstimator::correctedResidual)
+  double best_azimuth = 0.0;
+  std::vector<double> peak_azimuth;     ///< local maxima of L (refined), strongest first (= best_azimuth), rad
   std::vector<double> peak_log_likelihood;  ///< L at those peaks (<= 0)
   bool valid = false;      ///< false: non-finite samples or a silent (all-zero) window; the
                            ///< likelihood is then flat, no peaks, inactive, noise kept
@@ -95,7 +97,10 @@ class AzimuthEstimator {
  private:
   double analyse(const float* interleaved_stereo, int shift);
   double realign(const float* interleaved_stereo, Eigen::Index& best, double total);
-  void addFrame(int shift);
+  void addFrame(const std::complex<double>* left, const std::complex<double>* right, int shift);
+  double correctedResidual(const std::complex<double>* model, int shift) const;
+  double blendedResidual(size_t centre, double mu);
+  double refineCorrected(size_t best);
   void computeFixedDirectionLaw(const StftNoiseLaw& law);
   void calibrateNullLaw(const StftNoiseLaw& law);
   void findPeaks();
@@ -117,6 +122,14 @@ class AzimuthEstimator {
   Eigen::VectorXd residual_;       ///< per direction
   std::vector<size_t> peak_index_;  ///< scratch for peak search, capacity = grid size
   std::vector<std::complex<double>> left_bins_, right_bins_;  ///< one frame's band bins per ear
+  /// Per ear, the last analyse() pass's band spectra under the window and under its first and
+  /// second derivatives (frames x bins each), for the model correction (Hann window only).
+  std::vector<std::complex<double>> band_[2], slope_[2], curvature_[2];
+  /// Per direction g: H_L, H_R, H_1L, H_1R, H_2L, H_2R on the band bins, blocks of bins() at
+  /// 6 g + {0..5}.
+  std::vector<std::complex<double>> model_;
+  std::vector<std::complex<double>> blend_;  ///< one direction's 6 blocks, blended (scratch)
+  bool corrected_ = false;  ///< refine the argmax on the second-order model (Hann window)
   std::vector<double> itd_samples_;               ///< per grid direction
   int max_shift_ = 0, alignment_ = 0;
   size_t margin_ = 0;                             ///< frame grid offset, samples
