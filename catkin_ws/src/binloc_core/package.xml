@@ -22,6 +22,7 @@
   <depend>tf2</depend>
   <depend>tf2_ros</depend>
   <depend>rosbag</depend>
+  <depend>boost</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

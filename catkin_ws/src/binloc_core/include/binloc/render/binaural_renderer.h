@@ -84,7 +84,7 @@ class BinauralRenderer {
   double old_azimuth_ = 0.0, old_distance_ = 0.0;
   bool primed_ = false;
   std::mt19937_64 noise_rng_;
-  std::normal_distribution<double> normal_;
+  GaussianDistribution normal_;
 };
 
 }  // namespace binloc
