@@ -5,7 +5,7 @@
 //
 // BM_Construct/<rate_hz>: AzimuthEstimator construction with default parameters (the HRTF loaded
 // once outside the loop): FFTW plan, band HRTF weights, the fixed-direction law and the
-// detector's null-law calibration (2000 simulated noise windows). It is the start-up cost of
+// detector's null-law calibration (4000 simulated noise windows). It is the start-up cost of
 // every tool and node (binloc_replay, binloc_sim, the component); goal <= 50 ms.
 //
 // BM_AzimuthSpread/<snr_db>/<azimuth_deg>: RMS error of the best azimuth (front/back resolved

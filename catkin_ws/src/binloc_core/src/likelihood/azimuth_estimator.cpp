@@ -10,7 +10,6 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "binloc/common/angles.h"
-#include "binloc/hrtf/real_dft.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -78,23 +77,32 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
   corrected_ = params_.window == StftWindow::Hann;  // the exact w', w'' spectra below need Hann
   model_.resize(6 * grid * k);
-  std::vector<double> ramp(hrtf.taps()), ramp2(hrtf.taps());
+  // H_m = sum_l l^m h(l) e^{-j w l} (m = 0, 1, 2) of both ears on the band bins: one complex
+  // FFT per m carries both ears, x = h_L + j h_R, H_L(k) = (X(k) + conj X(N-k)) / 2 and
+  // H_R(k) = (X(k) - conj X(N-k)) / 2j.
+  fftw_complex* packed = fftw_alloc_complex(n);
+  fftw_complex* packed_bins = fftw_alloc_complex(n);
+  const fftw_plan model_plan = fftw_plan_dft_1d(static_cast<int>(n), packed, packed_bins, FFTW_FORWARD, FFTW_ESTIMATE);
+  std::fill(packed[0], packed[0] + 2 * n, 0.0);  // the HRIRs (taps <= N) are zero-padded
   for (size_t g = 0; g < grid; ++g) {
-    const HrtfBins h = hrtf.frequencyResponse(g, n, bin_lo_, bin_hi_);
-    // H_m = sum_l l^m h(l) e^{-j w l}, the time-weighted HRIRs' responses (model correction).
-    for (int ear = 0; ear < 2; ++ear) {
-      const std::vector<float>& hrir = ear == 0 ? hrtf.left(g) : hrtf.right(g);
-      for (size_t l = 0; l < ramp.size(); ++l) {
-        ramp[l] = static_cast<double>(l) * hrir[l];
-        ramp2[l] = static_cast<double>(l) * ramp[l];
+    const std::vector<float>&left = hrtf.left(g), &right = hrtf.right(g);
+    for (size_t m = 0; m < 3; ++m) {
+      for (size_t l = 0; l < hrtf.taps(); ++l) {
+        const double weight = m == 0 ? 1.0 : (m == 1 ? static_cast<double>(l) : static_cast<double>(l * l));
+        packed[l][0] = weight * left[l];
+        packed[l][1] = weight * right[l];
       }
-      const std::vector<cd> h1 = realDft(ramp.data(), ramp.size(), n), h2 = realDft(ramp2.data(), ramp2.size(), n);
+      fftw_execute(model_plan);
       for (size_t f = 0; f < k; ++f) {
-        model_[(6 * g + ear) * k + f] = ear == 0 ? h.left[f] : h.right[f];
-        model_[(6 * g + 2 + ear) * k + f] = h1[bin_lo_ + f];
-        model_[(6 * g + 4 + ear) * k + f] = h2[bin_lo_ + f];
+        const size_t b = bin_lo_ + f;
+        const cd x(packed_bins[b][0], packed_bins[b][1]), mirror(packed_bins[n - b][0], -packed_bins[n - b][1]);
+        model_[(6 * g + 2 * m) * k + f] = 0.5 * (x + mirror);
+        model_[(6 * g + 2 * m + 1) * k + f] = cd(0.0, -0.5) * (x - mirror);
       }
     }
+    HrtfBins h;
+    h.left.assign(model_.begin() + static_cast<long>(6 * g * k), model_.begin() + static_cast<long>((6 * g + 1) * k));
+    h.right.assign(model_.begin() + static_cast<long>((6 * g + 1) * k), model_.begin() + static_cast<long>((6 * g + 2) * k));
     for (size_t f = 0; f < k; ++f) {
       const double norm2 = std::norm(h.left[f]) + std::norm(h.right[f]);
       const cd c = h.right[f] * std::conj(h.left[f]) / norm2;
@@ -105,6 +113,9 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
       weights_(g, 3 * k + f) = 2.0 * c.imag();
     }
   }
+  fftw_destroy_plan(model_plan);
+  fftw_free(packed);
+  fftw_free(packed_bins);
   cross_spectra_.setZero(static_cast<Eigen::Index>(4 * k));
   residual_.setZero(static_cast<Eigen::Index>(grid));
   peak_index_.reserve(grid);
@@ -176,15 +187,21 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
   // are P' L (sqrt(D) .* standard normal vector).
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(realCovariance(law));
   const Eigen::Index dim = ldlt.rows(), half = dim / 2;
-  const Eigen::VectorXd scale = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt();
-  const Eigen::MatrixXd lower = ldlt.matrixL();
-
-  // Boost's ziggurat normal: ~3x faster than libstdc++'s polar method (a third of the
-  // calibration's time), and the same sequence on every platform for a given Boost.
-  boost::random::mt19937 rng(params_.calibration_seed);
-  boost::random::normal_distribution<double> normal;
+  const Eigen::VectorXf scale = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().cast<float>();
+  const Eigen::MatrixXf lower = Eigen::MatrixXd(ldlt.matrixL()).cast<float>();
+  // The batch products run in single precision (twice the SIMD width; the statistic's rounding
+  // error is ~1e-5 of its spread), and the residual uses w_LL + w_RR = 1 (|H_R|^2 + |H_L|^2 =
+  // |H|^2): residual = sum S_RR + [w_LL, w_re, w_im] [S_LL - S_RR; Re S_LR; Im S_LR].
   const size_t n = params_.calibration_windows, batch = 250, k = bins();
-  Eigen::MatrixXd draws(dim, 2 * batch), coefficients, spectra(4 * k, batch), residuals;
+  const auto kk = static_cast<Eigen::Index>(k);
+  Eigen::MatrixXf weights(weights_.rows(), 3 * kk);
+  weights << weights_.leftCols(kk).cast<float>(), weights_.rightCols(2 * kk).cast<float>();
+
+  // Boost's ziggurat normal: ~3x faster than libstdc++'s polar method, deterministic.
+  boost::random::mt19937 rng(params_.calibration_seed);
+  boost::random::normal_distribution<float> normal;
+  Eigen::MatrixXf draws(dim, 2 * batch), coefficients, spectra(3 * kk, batch), residuals;
+  std::vector<double> total(batch), right(batch);
   double sum = 0.0, sum2 = 0.0, sum3 = 0.0;
   for (size_t start = 0; start < n; start += batch) {
     const auto m = static_cast<Eigen::Index>(std::min(batch, n - start));
@@ -202,11 +219,16 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
         }
         addFrame(left_bins_.data(), right_bins_.data(), 0);
       }
-      spectra.col(w) = cross_spectra_;
+      const auto u = static_cast<size_t>(w);
+      right[u] = cross_spectra_.segment(kk, kk).sum();
+      total[u] = cross_spectra_.head(kk).sum() + right[u];
+      spectra.col(w) << (cross_spectra_.head(kk) - cross_spectra_.segment(kk, kk)).cast<float>(),
+          cross_spectra_.tail(2 * kk).cast<float>();
     }
-    residuals.noalias() = weights_ * spectra.leftCols(m);
+    residuals.noalias() = weights * spectra.leftCols(m);
     for (Eigen::Index w = 0; w < m; ++w) {
-      const double t = (spectra.col(w).head(static_cast<Eigen::Index>(2 * k)).sum() - residuals.col(w).minCoeff()) / window_energy_;
+      const auto u = static_cast<size_t>(w);
+      const double t = (total[u] - right[u] - residuals.col(w).minCoeff()) / window_energy_;
       sum += t;
       sum2 += t * t;
       sum3 += t * t * t;

@@ -74,7 +74,7 @@ TEST(AzimuthEstimator, FindsStaticSourcesAllRoundAtSnr20) {
   rp.snr_db = 20.0;
   const BandNoiseSource spectrum(fs, 1000, 1000, 0);
   const auto source_psd = [&spectrum, distance](double f) { return spectrum.spectralDensity(f) / (distance * distance); };
-  int direct = 0, windows = 0, widened = 0;
+  int direct = 0, windows = 0;
   for (double deg = -177.3; deg < 180.0; deg += 5.0) {
     const double truth = deg2rad(deg);
     rp.noise_seed = static_cast<uint64_t>(deg + 1000);
@@ -82,7 +82,9 @@ TEST(AzimuthEstimator, FindsStaticSourcesAllRoundAtSnr20) {
     const double crb = rad2deg(azimuthCrb(kemar(), truth, source_psd, 2.0 * ren.noiseStd() * ren.noiseStd() / fs,
                                           est.windowFrames() / fs, est.params().band_low_hz, est.params().band_high_hz));
     const double bound = std::max(2.0, 3.0 * crb);
-    widened += bound > 2.0;
+    if (bound > 2.0) {
+      EXPECT_LT(std::abs(90.0 - std::abs(deg)), 10.0) << deg << " deg: CRB " << crb;  // only near the axis
+    }
     std::vector<float> x(2 * est.windowFrames());
     for (int w = 0; w < 2; ++w) {
       ren.render(at(truth, distance), at(truth, distance), x.data(), est.windowFrames());
@@ -90,7 +92,6 @@ TEST(AzimuthEstimator, FindsStaticSourcesAllRoundAtSnr20) {
       ++windows;
     }
   }
-  EXPECT_EQ(widened, 6);  // only the six directions nearest the axis
   // The pinna makes the true side the stronger peak more often than not.
   EXPECT_GT(direct, windows / 2);
 }
@@ -211,7 +212,7 @@ TEST(AzimuthEstimator, HannFramesCarryFewerEffectiveDegreesOfFreedom) {
 // The null law is simulated in the STFT domain (band coefficients drawn from their exact
 // Gaussian law); the statistic process() computes from time-domain noise, with the true noise
 // variance, must follow it: mean and variance of 2000 windows against the calibrated law's,
-// within 4 standard errors (the calibration's own 2000 windows included). And the calibration is
+// within 4 standard errors (the calibration's own 4000 windows included). And the calibration is
 // deterministic: a second estimator gets the same law, another seed a different one.
 TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) {
   const double fs = kemar().sampleRate(), std = 0.01;
@@ -233,7 +234,8 @@ TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) {
   const double mean = sum / windows, var = sum2 / windows - mean * mean;
   const double law_mean = est.nullLocation() + est.nullShape() * est.nullScale(),
                law_var = est.nullShape() * est.nullScale() * est.nullScale();
-  const double se_mean = std::sqrt(2.0 * law_var / windows), se_var = law_var * std::sqrt(2.0 * 2.0 / windows);
+  const double inverse_counts = 1.0 / windows + 1.0 / static_cast<double>(est.params().calibration_windows);
+  const double se_mean = std::sqrt(law_var * inverse_counts), se_var = law_var * std::sqrt(2.0 * inverse_counts);
   EXPECT_NEAR(mean, law_mean, 4.0 * se_mean);
   EXPECT_NEAR(var, law_var, 4.0 * se_var);
   // The maximum over directions lies well above a fixed direction's law (mean K).

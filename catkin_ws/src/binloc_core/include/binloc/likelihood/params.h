@@ -43,8 +43,11 @@ struct LikelihoodParams {
   /// Number of likelihood peaks reported (the front/back pair needs 2).
   size_t max_peaks = 4;
   /// Noise-only windows simulated at construction to calibrate the detector's null law, and
-  /// their seed (deterministic).
-  size_t calibration_windows = 2000;
+  /// their seed (deterministic). ~7.6 us each (44.1 kHz defaults). Over 40 seeds the fitted
+  /// law's false-alarm rate at 1e-3 (measured on 150000 noise windows through process()) was
+  /// 0.50-1.60 times the parameter with 2000 windows (log standard deviation 0.29) and
+  /// 0.53-1.35 with 4000 (0.23): the skewness estimate limits it.
+  size_t calibration_windows = 4000;
   unsigned calibration_seed = 20130614;
 
   /// Empty when the parameters are consistent, else a one-line message naming the parameter.
