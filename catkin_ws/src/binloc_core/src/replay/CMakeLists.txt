@@ -4,8 +4,12 @@ add_library(binloc_replay trajectory.cpp offline_pipeline.cpp)
 target_link_libraries(binloc_replay PUBLIC binloc_filter binloc_likelihood binloc_hrtf binloc_common
   PRIVATE binloc_io)
 
-add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp)
-target_link_libraries(binloc_replay_cli binloc_replay binloc_io)
+# The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).
+add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
+  ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording.cpp)
+target_include_directories(binloc_replay_cli PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(binloc_replay_cli binloc_replay binloc_io ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
+add_dependencies(binloc_replay_cli ${catkin_EXPORTED_TARGETS})
 set_target_properties(binloc_replay_cli PROPERTIES OUTPUT_NAME binloc_replay
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 install(TARGETS binloc_replay_cli RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -1,6 +1,10 @@
 // binloc_replay --wav IN.wav --trajectory TRAJ.csv --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]
+// binloc_replay --bag IN.bag --out EST.csv [--audio-topic T] [--world-frame F] [--head-frame F] [...]
 // Stage 1 and stage 2 offline on a binaural recording and the head's trajectory in the world
-// (design.md section 6). Bad input exits 1 with a one-line reason on stderr.
+// (design.md section 6), from a WAV file and a TRAJ.csv or from a bag's audio and tf
+// (bag_recording.h); both go through the same checks and the same OfflinePipeline. Bad input
+// exits 1 with a one-line reason on stderr.
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -14,11 +18,16 @@
 #include "binloc/io/wav.h"
 #include "binloc/replay/offline_pipeline.h"
 #include "binloc/replay/trajectory.h"
+#include "bag_recording.h"
 
 namespace {
 
 const char* const kUsage =
-    "usage: binloc_replay --wav IN.wav --trajectory TRAJ.csv --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
+    "usage: binloc_replay (--wav IN.wav --trajectory TRAJ.csv | --bag IN.bag [--audio-topic TOPIC] [--world-frame FRAME] "
+    "[--head-frame FRAME]) --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
+
+const std::vector<std::string> kOptions = {"--wav",         "--trajectory",  "--bag",        "--audio-topic",
+                                           "--world-frame", "--head-frame", "--out", "--hrtf", "--params"};
 
 std::map<std::string, std::string> parseArguments(int argc, char** argv) {
   std::map<std::string, std::string> args;
@@ -28,25 +37,52 @@ std::map<std::string, std::string> parseArguments(int argc, char** argv) {
       std::cout << kUsage << "\n";
       std::exit(0);
     }
-    if (key != "--wav" && key != "--trajectory" && key != "--out" && key != "--hrtf" && key != "--params")
+    if (std::find(kOptions.begin(), kOptions.end(), key) == kOptions.end())
       throw std::runtime_error("unknown argument '" + key + "'; " + kUsage);
     if (i + 1 >= argc) throw std::runtime_error(key + " needs a value; " + kUsage);
     args[key] = argv[++i];
   }
-  for (const char* required : {"--wav", "--trajectory", "--out"})
+  const bool bag = args.count("--bag") > 0;
+  if (bag && (args.count("--wav") || args.count("--trajectory")))
+    throw std::runtime_error(std::string("--bag replaces --wav and --trajectory; give one or the other; ") + kUsage);
+  for (const char* bag_only : {"--audio-topic", "--world-frame", "--head-frame"})
+    if (!bag && args.count(bag_only)) throw std::runtime_error(std::string(bag_only) + " needs --bag; " + kUsage);
+  for (const char* required : bag ? std::vector<const char*>{"--out"} : std::vector<const char*>{"--wav", "--trajectory", "--out"})
     if (!args.count(required)) throw std::runtime_error(std::string("missing ") + required + "; " + kUsage);
   return args;
+}
+
+// The two inputs, with the names their problems are reported under.
+struct Recording {
+  binloc::AudioBuffer audio;
+  binloc::Trajectory trajectory;
+  std::string audio_name, trajectory_name;
+};
+
+Recording readRecording(std::map<std::string, std::string>& args) {
+  if (args.count("--bag")) {
+    binloc::BagSelection selection;
+    if (args.count("--audio-topic")) selection.audio_topic = args["--audio-topic"];
+    if (args.count("--world-frame")) selection.world_frame = args["--world-frame"];
+    if (args.count("--head-frame")) selection.head_frame = args["--head-frame"];
+    binloc::BagRecording bag = binloc::readBagRecording(args["--bag"], selection);
+    return {std::move(bag.audio), std::move(bag.trajectory), args["--bag"] + ": " + selection.audio_topic,
+            args["--bag"] + ": tf " + selection.world_frame + " -> " + selection.head_frame};
+  }
+  binloc::AudioBuffer audio = binloc::readWav(args["--wav"]);
+  if (audio.channels != 2)
+    throw std::runtime_error(args["--wav"] + ": has " + std::to_string(audio.channels) +
+                             " channel(s); binloc_replay needs 2 (0 = left ear, 1 = right ear)");
+  return {std::move(audio), binloc::readTrajectoryCsv(args["--trajectory"]), args["--wav"], args["--trajectory"]};
 }
 
 int run(int argc, char** argv) {
   auto args = parseArguments(argc, argv);
   const binloc::PipelineParams params =
       args.count("--params") ? binloc::pipelineParamsFromYaml(args["--params"]) : binloc::PipelineParams{};
-  binloc::AudioBuffer audio = binloc::readWav(args["--wav"]);
-  if (audio.channels != 2)
-    throw std::runtime_error(args["--wav"] + ": has " + std::to_string(audio.channels) +
-                             " channel(s); binloc_replay needs 2 (0 = left ear, 1 = right ear)");
-  const binloc::Trajectory trajectory = binloc::readTrajectoryCsv(args["--trajectory"]);
+  const Recording recording = readRecording(args);
+  const binloc::AudioBuffer& audio = recording.audio;
+  const binloc::Trajectory& trajectory = recording.trajectory;
   // The HRIRs are brought to the recording's rate (libmysofa), not the recording to theirs:
   // a few hundred short responses instead of minutes of audio through a sinc resampler.
   const binloc::HrtfSet hrtf =
@@ -54,9 +90,9 @@ int run(int argc, char** argv) {
 
   binloc::OfflinePipeline pipeline(hrtf, params);
   const size_t windows = audio.frames() / pipeline.windowFrames();
-  if (windows == 0) throw std::runtime_error(args["--wav"] + ": shorter than one analysis window");
+  if (windows == 0) throw std::runtime_error(recording.audio_name + ": shorter than one analysis window");
   const std::string problem = binloc::checkTrajectory(trajectory, pipeline.stepTime(0), pipeline.stepTime(windows - 1));
-  if (!problem.empty()) throw std::runtime_error(args["--trajectory"] + ": " + problem);
+  if (!problem.empty()) throw std::runtime_error(recording.trajectory_name + ": " + problem);
 
   std::ofstream out(args["--out"]);
   if (!out) throw std::runtime_error(args["--out"] + ": cannot write");
