@@ -56,8 +56,10 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
     throw std::invalid_argument("AzimuthEstimator: window_s shorter than one STFT frame (plus the alignment margin)");
   stft_frames_ = (window_frames_ - 2 * margin_ - n) / params_.hop + 1;
   bin_lo_ = static_cast<size_t>(std::ceil(params_.band_low_hz * n / sample_rate));
-  bin_hi_ = std::min(n / 2, static_cast<size_t>(std::floor(params_.band_high_hz * n / sample_rate)));
-  bin_lo_ = std::max<size_t>(bin_lo_, 1);  // the DC bin is real: not a complex degree of freedom
+  // The DC and Nyquist bins are real: not complex degrees of freedom (and the window's 3-term
+  // spectra in analyse() read one bin either side of the band).
+  bin_hi_ = std::min(n / 2 - 1, static_cast<size_t>(std::floor(params_.band_high_hz * n / sample_rate)));
+  bin_lo_ = std::max<size_t>(bin_lo_, 1);
   if (bin_hi_ < bin_lo_) throw std::invalid_argument("AzimuthEstimator: analysis band holds no STFT bin");
 
   window_.resize(n);

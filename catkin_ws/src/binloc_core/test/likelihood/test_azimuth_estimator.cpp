@@ -307,6 +307,28 @@ TEST(AzimuthEstimator, ReportsBadSamplesWithoutPoisoningItsState) {
   EXPECT_TRUE(std::isfinite(est.process(x.data(), est.windowFrames()).noise_variance));
 }
 
+// A band reaching DC and Nyquist is clipped to the complex bins (the 3-term Hann spectra read one
+// bin either side): no out-of-range read, a finite likelihood.
+TEST(AzimuthEstimator, FullBandIsClippedToComplexBins) {
+  const double fs = kemar().sampleRate();
+  LikelihoodParams p;
+  p.band_low_hz = 0.0;
+  p.band_high_hz = fs / 2;
+  p.calibration_windows = 100;
+  p.frame_length = p.hop = kemar().taps();  // one short frame: 255 band bins keep this quick
+  p.window_s = 0.0125;
+  AzimuthEstimator est(kemar(), fs, p);
+  EXPECT_EQ(est.bins(), p.frame_length / 2 - 1);
+  std::vector<float> x(2 * est.windowFrames());
+  std::mt19937 rng(3);
+  std::normal_distribution<float> normal(0.0f, 0.01f);
+  for (float& v : x) v = normal(rng);
+  const WindowResult& r = est.process(x.data(), est.windowFrames());
+  EXPECT_TRUE(r.valid);
+  EXPECT_TRUE(std::isfinite(r.best_azimuth));
+  EXPECT_TRUE(std::isfinite(r.statistic));
+}
+
 TEST(LikelihoodParams, ValidateNamesTheParameter) {
   LikelihoodParams p;
   EXPECT_EQ(p.validate(), "");
