@@ -16,6 +16,7 @@
   <arg name="neck_y" default="0.0"/>
   <arg name="neck_z" default="1.2"/>
   <arg name="strategy" default="info_gradient"/>
+  <arg name="params" default="" doc="absolute path of a binloc parameter file (likelihood, filter, controller sections: binloc_replay --params); empty: defaults"/>
   <arg name="localize" default="false" doc="true: enable the neck and send a Localize goal at start"/>
   <arg name="entropy_threshold" default="-4.0"/>
   <arg name="timeout" default="60.0"/>
@@ -36,6 +37,7 @@
     </node>
     <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen">
       <param name="strategy" value="$(arg strategy)"/>
+      <param name="params" value="$(arg params)"/>
       <param name="sample_rate" value="$(arg sample_rate)"/>
     </node>
   </group>

@@ -13,6 +13,7 @@
   -->
   <!-- the run -->
   <arg name="strategy" default="info_gradient" doc="static | rotation | circular | info_gradient | info_horizon"/>
+  <arg name="params" default="" doc="absolute path of a binloc parameter file (likelihood, filter, controller sections: binloc_replay --params); empty: defaults"/>
   <arg name="localize" default="true" doc="send a Localize goal at start (false: the component only listens)"/>
   <arg name="entropy_threshold" default="-100.0" doc="nats; the goal succeeds below it (-100: never)"/>
   <arg name="timeout" default="0.0" doc="s; the goal's time-out, 0: none"/>
@@ -66,6 +67,7 @@
     <!-- the component -->
     <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen">
       <param name="strategy" value="$(arg strategy)"/>
+      <param name="params" value="$(arg params)"/>
     </node>
   </group>
 

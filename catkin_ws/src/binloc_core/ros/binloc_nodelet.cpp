@@ -9,9 +9,11 @@
 
 #include <cmath>
 #include <cstring>
+#include <sstream>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "binloc/component/maths_pipeline.h"
+#include "binloc/replay/offline_pipeline.h"
 
 namespace binloc_core {
 
@@ -41,11 +43,34 @@ void BinlocNodelet::onInit() {
 
   // ---- attributes and maths parameters; any refusal is fatal for this nodelet, never a crash
   MathsConfig maths;
+  // The parameter file of binloc_replay's --params (likelihood, filter, controller sections), so
+  // that the robot runs with the values tuned offline; empty: the library's defaults.
+  std::string params_file;
+  pnh.param("params", params_file, std::string());
+  if (!params_file.empty()) {
+    try {
+      const binloc::PipelineParams file = binloc::pipelineParamsFromYaml(params_file);
+      maths.likelihood = file.likelihood;
+      maths.filter = file.filter;
+      maths.control = file.controller;
+      const ComponentOptions tasks;  // the component runs with the default task periods
+      const double control_period = 1e-9 * static_cast<double>(tasks.filter_period_ns * tasks.control_multiple);
+      if (std::abs(maths.control.period - control_period) > 1e-9) {
+        std::ostringstream e;
+        e << params_file << ": parameter 'controller.period' is " << maths.control.period
+          << " s; it must be the control task's period, " << control_period << " s";
+        throw std::invalid_argument(e.str());
+      }
+    } catch (const std::exception& e) {
+      NODELET_FATAL("binloc: not started: ~params: %s", e.what());
+      return;
+    }
+  }
   pnh.param("hrtf", maths.hrtf_path, maths.hrtf_path);
   pnh.param("grid_step_deg", maths.grid_step_deg, maths.grid_step_deg);
   pnh.param("sample_rate", maths.sample_rate, maths.sample_rate);
   Attributes attributes;
-  std::string strategy = attributes.strategy, error;
+  std::string strategy = params_file.empty() ? attributes.strategy : maths.control.strategy, error;
   pnh.param("strategy", strategy, strategy);
   pnh.param("no_audio_timeout", attributes.no_audio_timeout, attributes.no_audio_timeout);
   pnh.param("tf_tolerance", attributes.tf_tolerance, attributes.tf_tolerance);

@@ -2,7 +2,7 @@
 # binloc_replay CLI (design.md section 6).
 add_library(binloc_replay trajectory.cpp offline_pipeline.cpp)
 target_link_libraries(binloc_replay PUBLIC binloc_filter binloc_likelihood binloc_hrtf binloc_common
-  PRIVATE binloc_io)
+  binloc_control PRIVATE binloc_io)
 
 # The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).
 add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp

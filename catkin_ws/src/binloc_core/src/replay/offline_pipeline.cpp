@@ -4,6 +4,7 @@
 #include <ostream>
 #include <stdexcept>
 
+#include "binloc/control/controller_params_yaml.h"
 #include "binloc/filter/filter_params_yaml.h"
 #include "binloc/io/yaml_params.h"
 
@@ -16,9 +17,10 @@ PipelineParams pipelineParamsFromYaml(const std::string& path) {
   PipelineParams p;
   if (!root || root.IsNull()) return p;  // an empty file: all defaults
   try {
-    rejectUnknownKeys(root, "top level", {"likelihood", "filter"});
+    rejectUnknownKeys(root, "top level", {"likelihood", "filter", "controller"});
     p.likelihood = likelihoodParamsFromYaml(root["likelihood"]);
     p.filter = filterParamsFromYaml(root["filter"]);
+    p.controller = controllerParamsFromYaml(root["controller"]);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
