@@ -15,9 +15,8 @@ enum class Direction { Forward, Inverse };
 // One plan per (size, direction), made on scratch buffers and executed with FFTW's new-array
 // interface on buffers from fftw_malloc (aligned for SIMD, as the plan assumes).
 fftw_plan cachedPlan(size_t fft_size, Direction direction) {
-  static std::mutex mutex;
   static std::map<std::pair<size_t, Direction>, fftw_plan> plans;
-  std::lock_guard<std::mutex> lock(mutex);
+  std::lock_guard<std::mutex> lock(fftwPlannerMutex());
   fftw_plan& plan = plans[{fft_size, direction}];
   if (!plan) {
     double* real = fftw_alloc_real(fft_size);
@@ -57,6 +56,11 @@ std::vector<std::complex<double>> forward(const T* x, size_t n, size_t fft_size)
 }
 
 }  // namespace
+
+std::mutex& fftwPlannerMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
 
 std::vector<std::complex<double>> realDft(const float* x, size_t n, size_t fft_size) { return forward(x, n, fft_size); }
 std::vector<std::complex<double>> realDft(const double* x, size_t n, size_t fft_size) { return forward(x, n, fft_size); }

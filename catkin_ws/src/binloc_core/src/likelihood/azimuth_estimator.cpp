@@ -10,6 +10,7 @@
 #include <boost/random/normal_distribution.hpp>
 
 #include "binloc/common/angles.h"
+#include "binloc/hrtf/real_dft.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -73,7 +74,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   spectrum_ = static_cast<fftw_complex*>(fftw_malloc(sizeof(fftw_complex) * (n / 2 + 1)));
   // FFTW_ESTIMATE: FFTW_MEASURE's plan is faster per transform (4.0 against 5.3 us at n = 1500,
   // ~10 us per window), but planning it costs ~0.18 s, the savings of ~17000 windows (14 min).
-  plan_ = fftw_plan_dft_r2c_1d(static_cast<int>(n), frame_, spectrum_, FFTW_ESTIMATE);
+  plan_ = withFftwPlanner([&] { return fftw_plan_dft_r2c_1d(static_cast<int>(n), frame_, spectrum_, FFTW_ESTIMATE); });
 
   const size_t k = bins(), grid = hrtf.size();
   weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
@@ -84,7 +85,8 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   // H_R(k) = (X(k) - conj X(N-k)) / 2j.
   fftw_complex* packed = fftw_alloc_complex(n);
   fftw_complex* packed_bins = fftw_alloc_complex(n);
-  const fftw_plan model_plan = fftw_plan_dft_1d(static_cast<int>(n), packed, packed_bins, FFTW_FORWARD, FFTW_ESTIMATE);
+  const fftw_plan model_plan = withFftwPlanner(
+      [&] { return fftw_plan_dft_1d(static_cast<int>(n), packed, packed_bins, FFTW_FORWARD, FFTW_ESTIMATE); });
   std::fill(packed[0], packed[0] + 2 * n, 0.0);  // the HRIRs (taps <= N) are zero-padded
   for (size_t g = 0; g < grid; ++g) {
     const std::vector<float>&left = hrtf.left(g), &right = hrtf.right(g);
@@ -115,7 +117,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
       weights_(g, 3 * k + f) = 2.0 * c.imag();
     }
   }
-  fftw_destroy_plan(model_plan);
+  withFftwPlanner([&] { fftw_destroy_plan(model_plan); });
   fftw_free(packed);
   fftw_free(packed_bins);
   cross_spectra_.setZero(static_cast<Eigen::Index>(4 * k));
@@ -146,7 +148,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
 }
 
 AzimuthEstimator::~AzimuthEstimator() {
-  fftw_destroy_plan(plan_);
+  withFftwPlanner([this] { fftw_destroy_plan(plan_); });
   fftw_free(frame_);
   fftw_free(spectrum_);
 }

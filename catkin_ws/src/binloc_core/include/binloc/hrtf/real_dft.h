@@ -4,13 +4,22 @@
 //
 // FFTW plans are reused: making one costs as much as tens of transforms of the same size, and
 // loading the HRTF ring needs thousands of transforms of a few sizes. Plans are made once per
-// size (FFTW_ESTIMATE), under a lock because FFTW's planner is not thread-safe, and kept for
-// the life of the process.
+// size (FFTW_ESTIMATE) under fftwPlannerMutex(), and kept for the life of the process.
 #include <complex>
 #include <cstddef>
+#include <mutex>
 #include <vector>
 
 namespace binloc {
+
+/// FFTW's planner (making and destroying plans) is not thread-safe, and nodelets in one
+/// manager set up in parallel: every plan binloc makes or destroys goes through this lock.
+std::mutex& fftwPlannerMutex();
+template <typename Planning>
+auto withFftwPlanner(Planning planning) {
+  std::lock_guard<std::mutex> lock(fftwPlannerMutex());
+  return planning();
+}
 
 /// Real DFT of x zero-padded (or truncated) to fft_size points: bins 0..fft_size/2.
 std::vector<std::complex<double>> realDft(const float* x, size_t n, size_t fft_size);
