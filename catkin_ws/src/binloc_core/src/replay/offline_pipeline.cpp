@@ -1,5 +1,6 @@
 #include "binloc/replay/offline_pipeline.h"
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <stdexcept>
@@ -52,7 +53,12 @@ size_t OfflinePipeline::process(std::vector<EstimateRow>& rows) {
     const double t = stepTime(next_window_);
     if (!trajectory_.covers(t)) break;  // wait for the pose
     const Pose2 pose = trajectory_.at(t);
-    const WindowResult& result = estimator_.process(audio_.data() + audio_offset_, w);
+    const float* window = audio_.data() + audio_offset_;
+    const WindowResult& result = estimator_.process(window, w);
+    if (!result.valid) {  // rare: telling why costs one pass over the refused window only
+      const bool finite = std::all_of(window, window + 2 * w, [](float x) { return std::isfinite(x); });
+      ++(finite ? refused_.silent : refused_.nonfinite);
+    }
     audio_offset_ += 2 * w;
 
     if (next_window_ > 0) filter_.predict(Pose2::between(previous_pose_, pose), step_period_);

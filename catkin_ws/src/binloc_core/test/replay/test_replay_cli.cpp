@@ -5,7 +5,9 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <fstream>
 #include <sstream>
 
@@ -113,6 +115,44 @@ TEST(ReplayCli, EmptyFieldsBeforeInitialisation) {
   std::getline(in, line);
   std::getline(in, line);
   EXPECT_EQ(line, "0.025,,,,,,,,,");
+}
+
+TEST(ReplayCli, SkipsBadNumbersAndSaysSo) {
+  // A float32 WAV with NaN in windows 5 and 6, Inf in window 20, digital silence in windows 30
+  // to 32 (2400-frame windows at 48 kHz): those six are refused and counted on stderr, the
+  // filter (which never sees them) counts no fault, and every EST.csv value stays finite.
+  AudioBuffer audio = readWav(files().wav);
+  ASSERT_EQ(audio.sample_rate, 48000.0);
+  const size_t w = 2400;
+  audio.samples[2 * (5 * w + 100)] = std::numeric_limits<float>::quiet_NaN();
+  audio.samples[2 * (6 * w + w - 1) + 1] = std::numeric_limits<float>::quiet_NaN();
+  audio.samples[2 * (20 * w) + 1] = -std::numeric_limits<float>::infinity();
+  std::fill(audio.samples.begin() + 2 * 30 * w, audio.samples.begin() + 2 * 33 * w, 0.0f);
+  const std::string wav = kDir + "replay_bad_numbers.wav", out = kDir + "replay_est_bad_numbers.csv";
+  writeWav(wav, audio, WavFormat::Float32);
+  ASSERT_TRUE(std::isnan(readWav(wav).samples[2 * (5 * w + 100)]));  // the file holds the NaN
+  const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err,
+            "binloc_replay: 60 windows; refused 3 with NaN/Inf samples, 3 silent; filter health: "
+            "invalid_likelihood_points 0, rejected_components 0, rejected_motions 0, failed_innovations 0, "
+            "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0\n");
+  std::ifstream in(out);
+  std::string line;
+  std::getline(in, line);
+  size_t rows = 0, values = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ','))
+      if (!field.empty()) {
+        EXPECT_TRUE(std::isfinite(std::stod(field))) << "row " << rows << ": " << line;
+        ++values;
+      }
+  }
+  EXPECT_EQ(rows, 60u);
+  EXPECT_GT(values, 50u * 10u);  // initialised early: most rows hold all ten values
 }
 
 TEST(ReplayCli, RefusesAMonoWav) {

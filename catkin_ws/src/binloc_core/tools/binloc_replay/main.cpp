@@ -10,10 +10,12 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "binloc/filter/filter_health.h"
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/io/wav.h"
 #include "binloc/replay/offline_pipeline.h"
@@ -76,6 +78,20 @@ Recording readRecording(std::map<std::string, std::string>& args) {
   return {std::move(audio), binloc::readTrajectoryCsv(args["--trajectory"]), args["--wav"], args["--trajectory"]};
 }
 
+// One line for stderr: how much bad data was skipped, so that an offline user sees it.
+std::string summary(const binloc::OfflinePipeline& pipeline) {
+  const binloc::RefusedWindows& refused = pipeline.refusedWindows();
+  const binloc::FilterHealth& h = pipeline.filter().health();
+  std::ostringstream s;
+  s << "binloc_replay: " << pipeline.windows() << " windows; refused " << refused.nonfinite << " with NaN/Inf samples, "
+    << refused.silent << " silent; filter health: invalid_likelihood_points " << h.invalid_likelihood_points
+    << ", rejected_components " << h.rejected_components << ", rejected_motions " << h.rejected_motions
+    << ", failed_innovations " << h.failed_innovations << ", failed_downdates " << h.failed_downdates
+    << ", dropped_hypotheses " << h.dropped_hypotheses << ", skipped_updates " << h.skipped_updates << ", resets "
+    << h.resets;
+  return s.str();
+}
+
 int run(int argc, char** argv) {
   auto args = parseArguments(argc, argv);
   const binloc::PipelineParams params =
@@ -107,6 +123,7 @@ int run(int argc, char** argv) {
   for (const auto& row : rows) binloc::writeEstimateRow(out, row);
   out.flush();
   if (!out) throw std::runtime_error(args["--out"] + ": write failed");
+  std::cerr << summary(pipeline) << "\n";
   return 0;
 }
 

@@ -48,6 +48,12 @@ struct EstimateRow {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();  ///< head.mean in the world frame
 };
 
+/// Windows stage 1 refused (WindowResult::valid false): the filter only predicted through them.
+struct RefusedWindows {
+  size_t nonfinite = 0;  ///< holding a NaN or Inf sample
+  size_t silent = 0;     ///< digital silence (all samples zero)
+};
+
 class OfflinePipeline {
  public:
   /// The audio must be at hrtf.sampleRate(). Throws std::invalid_argument on bad parameters.
@@ -68,6 +74,9 @@ class OfflinePipeline {
   /// Complete windows waiting for a pose.
   size_t pendingWindows() const;
   const GmSrUkf& filter() const { return filter_; }
+  /// Windows processed so far, and those of them stage 1 refused.
+  size_t windows() const { return next_window_; }
+  const RefusedWindows& refusedWindows() const { return refused_; }
 
  private:
   AzimuthEstimator estimator_;
@@ -77,6 +86,7 @@ class OfflinePipeline {
   std::vector<float> audio_;  // not yet processed, interleaved stereo
   size_t audio_offset_ = 0;   // first unprocessed sample in audio_
   size_t next_window_ = 0;
+  RefusedWindows refused_;
   Pose2 previous_pose_;
 };
 
