@@ -11,7 +11,8 @@
 // when k % n == n / 2), silence_every_chunks n with silence_chunks m (all zeros when
 // k % n < m; silence wins over NaN and Inf), all only before faults_until s (<= 0: always);
 // wait_for_subscribers n: nothing is published until the audio has n subscribers (a test
-// then sees every chunk the component sees).
+// then sees every chunk the component sees). tf_pause_after s, tf_pause_for d: no odom -> head
+// tf for the chunks that start in [s, s + d) (s <= 0: never), as when its broadcaster stalls.
 #include <binloc_msgs/BinauralAudio.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -55,6 +56,8 @@ class World {
     pnh.param("silence_chunks", silence_chunks_, 0);
     pnh.param("faults_until", faults_until_, 0.0);
     pnh.param("wait_for_subscribers", wait_for_subscribers_, 0);
+    pnh.param("tf_pause_after", tf_pause_after_, 0.0);
+    pnh.param("tf_pause_for", tf_pause_for_, 0.0);
     started_ = wait_for_subscribers_ <= 0;
     hrtf_ = std::make_unique<binloc::HrtfSet>(binloc::HrtfSet::load(hrtf_path, 1.0, rate_));
     binloc::RendererParams params;
@@ -104,8 +107,11 @@ class World {
     joint.position = {neck_angle_};
     joint.velocity = {neck_rate_};
     joint_pub_.publish(joint);
+    const double since_start = (t0 - start_).toSec();
+    const bool tf_paused = tf_pause_after_ > 0.0 && since_start >= tf_pause_after_ &&
+                           since_start < tf_pause_after_ + tf_pause_for_;
     if (index_ == 0) broadcast(head0, t0);
-    broadcast(head1, t0 + ros::Duration(dt));  // the next chunk's first sample: no repeated stamp
+    if (!tf_paused) broadcast(head1, t0 + ros::Duration(dt));  // the next chunk's first sample: no repeated stamp
     const bool stopped = stop_after_ > 0.0 && (t0 - start_).toSec() > stop_after_;
     if (audio_ && !stopped) {
       binloc_msgs::BinauralAudioPtr msg(new binloc_msgs::BinauralAudio);
@@ -150,7 +156,7 @@ class World {
   }
 
   Eigen::Vector2d source_;
-  double rate_ = 44100.0, stop_after_ = 0.0, faults_until_ = 0.0;
+  double rate_ = 44100.0, stop_after_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0, tf_pause_for_ = 0.0;
   int chunk_ = 441, nan_every_ = 0, inf_every_ = 0, silence_every_ = 0, silence_chunks_ = 0;
   int wait_for_subscribers_ = 0;
   bool started_ = false;
