@@ -1,8 +1,10 @@
 """binloc_replay --bag: on static.bag its EST.csv equals, row for row as printed, that of the WAV
 route (--wav --trajectory) on the bag's audio and tf extracted here independently with rosbag and
-tf2's Python API; on info_gradient.bag its final estimate is at the true source; a bad bag (not a
-bag, no audio topic, no head frame, samples lost, a rate change) gives one line naming the
-problem and exit status 1."""
+tf2's Python API; on info_gradient.bag (the head moves) it agrees with that route to 1e-5 (tf2's
+Python lookups take the time through a float, 0.24 us steps at today's epoch, where the tool's
+are exact to the ns) and its final estimate is at the true source; a bad bag (not a bag, no audio
+topic, no head frame, samples lost, a rate change) gives one line naming the problem and exit
+status 1."""
 import csv
 import math
 import os
@@ -102,13 +104,25 @@ class ReplayBag(unittest.TestCase):
         self.assertTrue(any(row.split(',')[1] for row in from_bag[1:]), 'no initialised row')
         self.assertEqual(from_bag, from_wav)
 
-    def test_final_estimate_is_at_the_true_source(self):
+    def test_moving_head_agrees_and_ends_at_the_true_source(self):
         bag = os.path.join(FIXTURES, 'info_gradient.bag')
         p = replay('--bag', bag, '--out', self.path('EST.csv'))
         self.assertEqual(p.returncode, 0, p.stderr)
         with open(self.path('EST.csv')) as f:
             rows = list(csv.DictReader(f))
         self.assertGreater(len(rows), 200)  # 20 Hz over more than 10 s
+        extract(bag, self.path('in.wav'), self.path('traj.csv'))
+        p = replay('--wav', self.path('in.wav'), '--trajectory', self.path('traj.csv'), '--out', self.path('wav.csv'))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(self.path('wav.csv')) as f:
+            from_wav = list(csv.DictReader(f))
+        self.assertEqual(len(rows), len(from_wav))
+        for a, b in zip(rows, from_wav):
+            for key in a:
+                self.assertEqual(a[key] == '', b[key] == '', (key, a, b))
+                if a[key]:
+                    x, y = float(a[key]), float(b[key])
+                    self.assertLessEqual(abs(x - y), 1e-5 * max(1.0, abs(x)), (key, a['t'], x, y))
         from binloc_system.bag import Run
         run = Run(bag)
         truth = run.source_in('odom', run.end - 0.2)  # the trajectory's world frame is odom; 0.2 s: inside the tf
