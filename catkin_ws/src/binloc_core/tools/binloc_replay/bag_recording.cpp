@@ -1,9 +1,12 @@
 #include "bag_recording.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include <binloc_msgs/BinauralAudio.h>
 #include <rosbag/bag.h>
@@ -17,17 +20,6 @@ namespace {
 
 constexpr int64_t kPosePeriodNs = 10'000'000;
 static_assert(kPosePeriodNs == static_cast<int64_t>(kBagPosePeriod * 1e9 + 0.5), "pose period in ns and s");
-
-// Every transform of /tf and /tf_static, kept for the bag's whole span.
-void loadTf(const rosbag::Bag& bag, tf2::BufferCore& tf) {
-  rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{"/tf", "/tf_static"}));
-  for (const rosbag::MessageInstance& m : view) {
-    const auto msg = m.instantiate<tf2_msgs::TFMessage>();
-    if (!msg) continue;  // another type on a tf topic: not a transform
-    const bool is_static = m.getTopic() == "/tf_static";
-    for (const auto& transform : msg->transforms) tf.setTransform(transform, "bag", is_static);
-  }
-}
 
 Pose2 planarPose(const geometry_msgs::TransformStamped& t) {
   const auto& q = t.transform.rotation;
@@ -47,53 +39,66 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
   }
   const std::string chain = "tf " + sel.world_frame + " -> " + sel.head_frame;
   try {
-    rosbag::View audio_view(bag, rosbag::TopicQuery(sel.audio_topic));
-    if (audio_view.size() == 0) throw fail("no message on " + sel.audio_topic + " (pick the audio topic with --audio-topic)");
-    const ros::Time first = audio_view.getBeginTime();
-    rosbag::View whole(bag);  // tf is kept for the whole bag: tf2 drops what is older than its cache time
+    // One pass (a compressed bag's chunks are decompressed once): every transform into tf2, kept
+    // for the whole bag (it drops what is older than its cache time), and the audio checked and
+    // appended; the start is chosen once tf is complete.
+    rosbag::View whole(bag);
     tf2::BufferCore tf(ros::Duration((whole.getEndTime() - whole.getBeginTime()).toSec() + 60.0));
-    loadTf(bag, tf);
-
+    rosbag::View view(bag, rosbag::TopicQuery(std::vector<std::string>{sel.audio_topic, "/tf", "/tf_static"}));
     BagRecording rec;
     rec.audio.channels = 2;
-    ros::Time start;  // stamp of the first kept sample; zero until tf knows the head
+    std::vector<std::pair<ros::Time, size_t>> chunks;  // each message's stamp and first value in rec.audio.samples
     uint64_t next_index = 0;
-    size_t number = 0;
-    for (const rosbag::MessageInstance& m : audio_view) {
-      ++number;
+    ros::Time first;
+    for (const rosbag::MessageInstance& m : view) {
+      if (m.getTopic() != sel.audio_topic) {
+        const auto msg = m.instantiate<tf2_msgs::TFMessage>();
+        if (!msg) continue;  // another type on a tf topic: not a transform
+        for (const auto& transform : msg->transforms) tf.setTransform(transform, "bag", m.getTopic() == "/tf_static");
+        continue;
+      }
+      if (chunks.empty()) first = m.getTime();
+      const auto where = [&] {
+        std::ostringstream w;
+        w << sel.audio_topic << " message " << chunks.size() + 1 << " (t = " << (m.getTime() - first).toSec()
+          << " s in the bag)";
+        return w.str();
+      };
       const auto msg = m.instantiate<binloc_msgs::BinauralAudio>();
-      std::ostringstream where;
-      where << sel.audio_topic << " message " << number << " (t = " << (m.getTime() - first).toSec() << " s in the bag)";
       if (!msg) throw fail(sel.audio_topic + " is of type " + m.getDataType() + ", not binloc_msgs/BinauralAudio");
       if (msg->channel_count != 2 || msg->samples.size() % 2 != 0)
-        throw fail(where.str() + ": " + std::to_string(msg->channel_count) + " channel(s), " +
+        throw fail(where() + ": " + std::to_string(msg->channel_count) + " channel(s), " +
                    std::to_string(msg->samples.size()) + " samples; binloc needs 2 (left, right)");
-      if (number == 1) {
-        if (!(msg->sample_rate > 0.0)) throw fail(where.str() + ": sample rate " + std::to_string(msg->sample_rate) + " Hz");
+      if (chunks.empty()) {
+        if (!(msg->sample_rate > 0.0)) throw fail(where() + ": sample rate " + std::to_string(msg->sample_rate) + " Hz");
         rec.audio.sample_rate = msg->sample_rate;
       } else {
         if (msg->sample_rate != rec.audio.sample_rate) {
           std::ostringstream e;
-          e << where.str() << ": the sample rate changes from " << rec.audio.sample_rate << " to " << msg->sample_rate
+          e << where() << ": the sample rate changes from " << rec.audio.sample_rate << " to " << msg->sample_rate
             << " Hz; replay a recording of one rate";
           throw fail(e.str());
         }
         if (msg->first_sample_index != next_index) {
           std::ostringstream e;
-          e << where.str() << ": first_sample_index " << msg->first_sample_index << ", expected " << next_index
+          e << where() << ": first_sample_index " << msg->first_sample_index << ", expected " << next_index
             << (msg->first_sample_index > next_index ? " (samples lost)" : " (samples repeated)")
             << "; binloc_replay needs gap-free audio";
           throw fail(e.str());
         }
       }
       next_index = msg->first_sample_index + msg->samples.size() / 2;
-      if (start.isZero()) {
-        if (!tf.canTransform(sel.world_frame, sel.head_frame, msg->header.stamp)) continue;
-        start = msg->header.stamp;
-      }
+      chunks.emplace_back(msg->header.stamp, rec.audio.samples.size());
       rec.audio.samples.insert(rec.audio.samples.end(), msg->samples.begin(), msg->samples.end());
     }
-    if (start.isZero()) throw fail("no " + chain + " in /tf, /tf_static during the audio (pick the frames with --world-frame, --head-frame)");
+    if (chunks.empty()) throw fail("no message on " + sel.audio_topic + " (pick the audio topic with --audio-topic)");
+    const auto kept = std::find_if(chunks.begin(), chunks.end(), [&](const std::pair<ros::Time, size_t>& c) {
+      return tf.canTransform(sel.world_frame, sel.head_frame, c.first);
+    });
+    if (kept == chunks.end())
+      throw fail("no " + chain + " in /tf, /tf_static during the audio (pick the frames with --world-frame, --head-frame)");
+    const ros::Time start = kept->first;  // t = 0
+    rec.audio.samples.erase(rec.audio.samples.begin(), rec.audio.samples.begin() + static_cast<std::ptrdiff_t>(kept->second));
 
     const double duration = static_cast<double>(rec.audio.frames()) / rec.audio.sample_rate;
     for (int64_t k = 0; static_cast<double>(k) * kBagPosePeriod < duration + kBagPosePeriod; ++k) {
