@@ -3,8 +3,8 @@ route (--wav --trajectory) on the bag's audio and tf extracted here independentl
 tf2's Python API; on info_gradient.bag (the head moves) it agrees with that route to 1e-5 (tf2's
 Python lookups take the time through a float, 0.24 us steps at today's epoch, where the tool's
 are exact to the ns) and its final estimate is at the true source; a bad bag (not a bag, no audio
-topic, no head frame, samples lost, a rate change) gives one line naming the problem and exit
-status 1."""
+topic, no head frame, samples lost, a rate change, tf of the head missing for longer than
+--max-tf-gap) gives one line naming the problem and exit status 1."""
 import csv
 import math
 import os
@@ -66,10 +66,22 @@ def extract(bag_path, wav, traj, world='odom', head='head'):
     wavfile.write(wav, int(round(rate)), audio)
 
 
-def write_audio_bag(path, chunks):
-    """A bag with /binloc/audio only: chunks of (sample_rate, first_sample_index, frames)."""
+def write_audio_bag(path, chunks, tf_hole=None):
+    """A bag with /binloc/audio: chunks of (sample_rate, first_sample_index, frames), 10 ms apart
+    from t = 1000 s; with tf_hole (from, to) in s after the start, also odom -> head on /tf at
+    100 Hz from 0.1 s before the audio to 0.1 s after it, none in the hole."""
     from binloc_msgs.msg import BinauralAudio
+    from geometry_msgs.msg import TransformStamped
+    from tf2_msgs.msg import TFMessage
     with rosbag.Bag(path, 'w') as bag:
+        if tf_hole is not None:
+            for k in range(-10, len(chunks) + 11):
+                if tf_hole[0] <= k * 0.01 < tf_hole[1]:
+                    continue
+                tr = TransformStamped()
+                tr.header.stamp, tr.header.frame_id, tr.child_frame_id = rospy.Time(1000 + k * 0.01), 'odom', 'head'
+                tr.transform.translation.x, tr.transform.rotation.w = 0.001 * k, 1.0
+                bag.write('/tf', TFMessage(transforms=[tr]), tr.header.stamp)
         for i, (rate, first, frames) in enumerate(chunks):
             msg = BinauralAudio(sample_rate=rate, channel_count=2, channel_names=['left', 'right'],
                                 first_sample_index=first, samples=[0.0] * (2 * frames))
@@ -155,6 +167,16 @@ class ReplayBag(unittest.TestCase):
         write_audio_bag(self.path('gap.bag'), [(44100.0, 0, 441), (44100.0, 441, 441), (44100.0, 1000, 441)])
         self.assertRefused(['--bag', self.path('gap.bag')], 'message 3', 'first_sample_index 1000, expected 882',
                            'samples lost')
+
+    def test_tf_gap(self):
+        chunks = [(44100.0, 441 * i, 441) for i in range(200)]  # 2 s
+        write_audio_bag(self.path('tf_gap.bag'), chunks, tf_hole=(0.5, 1.0))
+        self.assertRefused(['--bag', self.path('tf_gap.bag')], 'no transform odom -> head for 0.51 s after t = 0.49 s',
+                           '--max-tf-gap 0.25 s')
+        write_audio_bag(self.path('tf_ok.bag'), chunks, tf_hole=(0.5, 0.7))  # 0.21 s: within the default
+        p = replay('--bag', self.path('tf_ok.bag'), '--out', self.path('ok.csv'))
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertRefused(['--bag', self.path('tf_ok.bag'), '--max-tf-gap', '0.1'], 'for 0.21 s after t = 0.49 s')
 
     def test_rate_change(self):
         write_audio_bag(self.path('rate.bag'), [(44100.0, 0, 441), (48000.0, 441, 480)])

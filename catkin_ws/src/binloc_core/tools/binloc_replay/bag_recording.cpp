@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -20,6 +21,52 @@ namespace {
 
 constexpr int64_t kPosePeriodNs = 10'000'000;
 static_assert(kPosePeriodNs == static_cast<int64_t>(kBagPosePeriod * 1e9 + 0.5), "pose period in ns and s");
+
+// The stamps of each frame's transform on /tf (by child frame), and every frame's parent.
+struct TfLinks {
+  std::map<std::string, std::vector<ros::Time>> stamps;
+  std::map<std::string, std::string> parent;
+};
+
+// The links (child frames) of tf's path between `a` and `b` that came from /tf.
+std::vector<std::string> movingLinks(const TfLinks& links, const std::string& a, const std::string& b) {
+  const auto ancestors = [&](std::string f) {
+    std::vector<std::string> path{f};
+    for (auto p = links.parent.find(f); p != links.parent.end() && path.size() < 1000; p = links.parent.find(f))
+      path.push_back(f = p->second);
+    return path;
+  };
+  const std::vector<std::string> up_a = ancestors(a), up_b = ancestors(b);
+  std::vector<std::string> moving;
+  for (const auto* path : {&up_a, &up_b})
+    for (const std::string& f : *path) {
+      const auto& other = path == &up_a ? up_b : up_a;
+      if (std::find(other.begin(), other.end(), f) != other.end()) break;  // the common ancestor
+      if (links.stamps.count(f)) moving.push_back(f);
+    }
+  return moving;
+}
+
+// The longest time in [from, to] without a transform of `stamps` (sorted), and where it starts.
+double longestGap(const std::vector<ros::Time>& stamps, const ros::Time& from, const ros::Time& to, ros::Time& gap_start) {
+  double longest = 0.0;
+  ros::Time previous = from;
+  for (const ros::Time& t : stamps) {
+    if (t <= from) continue;
+    const ros::Time until = std::min(t, to);
+    if ((until - previous).toSec() > longest) {
+      longest = (until - previous).toSec();
+      gap_start = previous;
+    }
+    if (t >= to) return longest;
+    previous = t;
+  }
+  if ((to - previous).toSec() > longest) {
+    longest = (to - previous).toSec();
+    gap_start = previous;
+  }
+  return longest;
+}
 
 Pose2 planarPose(const geometry_msgs::TransformStamped& t) {
   const auto& q = t.transform.rotation;
@@ -48,13 +95,19 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
     BagRecording rec;
     rec.audio.channels = 2;
     std::vector<std::pair<ros::Time, size_t>> chunks;  // each message's stamp and first value in rec.audio.samples
+    TfLinks links;
     uint64_t next_index = 0;
     ros::Time first;
     for (const rosbag::MessageInstance& m : view) {
       if (m.getTopic() != sel.audio_topic) {
         const auto msg = m.instantiate<tf2_msgs::TFMessage>();
         if (!msg) continue;  // another type on a tf topic: not a transform
-        for (const auto& transform : msg->transforms) tf.setTransform(transform, "bag", m.getTopic() == "/tf_static");
+        const bool is_static = m.getTopic() == "/tf_static";
+        for (const auto& transform : msg->transforms) {
+          tf.setTransform(transform, "bag", is_static);
+          links.parent[transform.child_frame_id] = transform.header.frame_id;
+          if (!is_static) links.stamps[transform.child_frame_id].push_back(transform.header.stamp);
+        }
         continue;
       }
       if (chunks.empty()) first = m.getTime();
@@ -109,6 +162,22 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
     const double covered = rec.trajectory.endTime() * rec.audio.sample_rate;
     if (covered < static_cast<double>(rec.audio.frames()))
       rec.audio.samples.resize(2 * static_cast<size_t>(std::floor(covered)));
+
+    // tf2 interpolates across any gap: a stalled transform would pass for a smooth motion.
+    const ros::Time end = start + ros::Duration(rec.trajectory.endTime());
+    for (const std::string& child : movingLinks(links, sel.world_frame, sel.head_frame)) {
+      std::vector<ros::Time>& stamps = links.stamps[child];
+      std::sort(stamps.begin(), stamps.end());
+      ros::Time gap_start;
+      const double gap = longestGap(stamps, start, end, gap_start);
+      if (gap > sel.max_tf_gap) {
+        std::ostringstream e;
+        e << chain << ": no transform " << links.parent[child] << " -> " << child << " for " << gap << " s after t = "
+          << (gap_start - start).toSec() << " s (the head pose would be interpolated across it; --max-tf-gap "
+          << sel.max_tf_gap << " s)";
+        throw fail(e.str());
+      }
+    }
     return rec;
   } catch (const rosbag::BagException& e) {
     throw fail(std::string("unreadable bag (") + e.what() + ")");

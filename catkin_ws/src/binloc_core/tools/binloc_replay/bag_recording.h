@@ -19,6 +19,9 @@ struct BagSelection {
   std::string audio_topic = "/binloc/audio";  ///< binloc_msgs/BinauralAudio, 2 channels
   std::string world_frame = "odom";           ///< the trajectory's frame
   std::string head_frame = "head";            ///< the microphones' frame
+  /// s: the longest time a moving link of the tf chain may go without a transform during the
+  /// audio (the component's tf_tolerance); beyond it the head pose is unknown, not interpolated.
+  double max_tf_gap = 0.25;
 };
 
 struct BagRecording {
@@ -31,8 +34,8 @@ constexpr double kBagPosePeriod = 0.01;
 
 /// Reads the bag. Throws std::runtime_error "PATH: ..." (one line) when the file is not a
 /// readable bag, has no message on the audio topic, a message is not 2-channel, the sample rate
-/// changes, first_sample_index skips or repeats samples, or tf never gives the head in the world
-/// during the audio.
+/// changes, first_sample_index skips or repeats samples, tf never gives the head in the world
+/// during the audio, or a link of that chain on /tf has a gap longer than max_tf_gap in it.
 BagRecording readBagRecording(const std::string& path, const BagSelection& selection);
 
 }  // namespace binloc

@@ -1,5 +1,5 @@
 // binloc_replay --wav IN.wav --trajectory TRAJ.csv --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]
-// binloc_replay --bag IN.bag --out EST.csv [--audio-topic T] [--world-frame F] [--head-frame F] [...]
+// binloc_replay --bag IN.bag --out EST.csv [--audio-topic T] [--world-frame F] [--head-frame F] [--max-tf-gap S] [...]
 // Stage 1 and stage 2 offline on a binaural recording and the head's trajectory in the world
 // (design.md section 6), from a WAV file and a TRAJ.csv or from a bag's audio and tf
 // (bag_recording.h); both go through the same checks and the same OfflinePipeline. Bad input
@@ -26,10 +26,10 @@ namespace {
 
 const char* const kUsage =
     "usage: binloc_replay (--wav IN.wav --trajectory TRAJ.csv | --bag IN.bag [--audio-topic TOPIC] [--world-frame FRAME] "
-    "[--head-frame FRAME]) --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
+    "[--head-frame FRAME] [--max-tf-gap S]) --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
 
 const std::vector<std::string> kOptions = {"--wav",         "--trajectory",  "--bag",        "--audio-topic",
-                                           "--world-frame", "--head-frame", "--out", "--hrtf", "--params"};
+                                           "--world-frame", "--head-frame", "--max-tf-gap", "--out", "--hrtf", "--params"};
 
 std::map<std::string, std::string> parseArguments(int argc, char** argv) {
   std::map<std::string, std::string> args;
@@ -47,7 +47,7 @@ std::map<std::string, std::string> parseArguments(int argc, char** argv) {
   const bool bag = args.count("--bag") > 0;
   if (bag && (args.count("--wav") || args.count("--trajectory")))
     throw std::runtime_error(std::string("--bag replaces --wav and --trajectory; give one or the other; ") + kUsage);
-  for (const char* bag_only : {"--audio-topic", "--world-frame", "--head-frame"})
+  for (const char* bag_only : {"--audio-topic", "--world-frame", "--head-frame", "--max-tf-gap"})
     if (!bag && args.count(bag_only)) throw std::runtime_error(std::string(bag_only) + " needs --bag; " + kUsage);
   for (const char* required : bag ? std::vector<const char*>{"--out"} : std::vector<const char*>{"--wav", "--trajectory", "--out"})
     if (!args.count(required)) throw std::runtime_error(std::string("missing ") + required + "; " + kUsage);
@@ -67,6 +67,13 @@ Recording readRecording(std::map<std::string, std::string>& args) {
     if (args.count("--audio-topic")) selection.audio_topic = args["--audio-topic"];
     if (args.count("--world-frame")) selection.world_frame = args["--world-frame"];
     if (args.count("--head-frame")) selection.head_frame = args["--head-frame"];
+    if (args.count("--max-tf-gap")) {
+      const std::string& v = args["--max-tf-gap"];
+      char* end = nullptr;
+      selection.max_tf_gap = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end != '\0' || !(selection.max_tf_gap > 0.0))
+        throw std::runtime_error("--max-tf-gap needs a duration in s > 0, got '" + v + "'");
+    }
     binloc::BagRecording bag = binloc::readBagRecording(args["--bag"], selection);
     return {std::move(bag.audio), std::move(bag.trajectory), args["--bag"] + ": " + selection.audio_topic,
             args["--bag"] + ": tf " + selection.world_frame + " -> " + selection.head_frame};
