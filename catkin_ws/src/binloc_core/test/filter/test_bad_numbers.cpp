@@ -13,6 +13,7 @@
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/filter/likelihood_mixture.h"
 #include "scene_runner.h"
+#include "mixture_builders.h"
 
 namespace binloc {
 
@@ -26,6 +27,7 @@ struct GmSrUkfFaultInjection {
 }  // namespace binloc
 
 using namespace binloc;
+using binloc::test::hypothesis;
 using Inject = GmSrUkfFaultInjection;
 
 namespace {
@@ -45,14 +47,6 @@ FilterParams exactParams() {  // no pruning, no merging: every pair is kept
   p.merge_distance = 0.0;
   p.max_hypotheses = 16;
   return p;
-}
-
-Hypothesis hypothesis(double w, double x, double y, double sxx, double sxy, double syy) {
-  Hypothesis h;
-  h.weight = w;
-  h.gaussian.mean << x, y;
-  h.gaussian.cov << sxx, sxy, sxy, syy;
-  return h;
 }
 
 const Mixture kPrior{hypothesis(0.5, 2.0, 1.0, 0.5, 0.1, 0.3), hypothesis(0.3, -1.0, 2.0, 0.2, -0.05, 0.4),

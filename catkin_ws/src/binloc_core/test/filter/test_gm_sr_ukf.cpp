@@ -9,7 +9,10 @@
 #include "binloc/common/angles.h"
 #include "binloc/filter/gm_sr_ukf.h"
 
+#include "mixture_builders.h"
+
 using namespace binloc;
+using binloc::test::hypothesis;
 
 namespace {
 
@@ -51,14 +54,6 @@ FilterParams linearParams() {
   p.merge_distance = 0.0;
   p.max_hypotheses = 16;
   return p;
-}
-
-Hypothesis hypothesis(double w, double x, double y, double sxx, double sxy, double syy) {
-  Hypothesis h;
-  h.weight = w;
-  h.gaussian.mean << x, y;
-  h.gaussian.cov << sxx, sxy, sxy, syy;
-  return h;
 }
 
 }  // namespace

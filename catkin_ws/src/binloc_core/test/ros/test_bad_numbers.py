@@ -17,6 +17,7 @@ import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from binloc_msgs.msg import BinauralAudio, ComponentState, LocalizeAction, LocalizeGoal, Posterior
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+from estimate_in_odom import estimate_in_odom
 
 BAD_NUMBERS = 'binloc: bad numbers'
 
@@ -87,12 +88,7 @@ class BadNumbersTest(unittest.TestCase):
         self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED,
                          'ended %d: %s %s' % (client.get_state(), result.exception, result.detail))
         ended_at = self.audio_time()
-        t = tf_buffer.lookup_transform('odom', 'head', result.estimate.header.stamp, rospy.Duration(2.0))
-        q = t.transform.rotation
-        yaw = 2.0 * math.atan2(q.z, q.w)
-        hx, hy = result.estimate.mean
-        x = t.transform.translation.x + math.cos(yaw) * hx - math.sin(yaw) * hy
-        y = t.transform.translation.y + math.sin(yaw) * hx + math.cos(yaw) * hy
+        x, y = estimate_in_odom(tf_buffer, result.estimate)
         error = math.hypot(x - truth[0], y - truth[1])
 
         # Past the faults, and past one more diagnostics report: every count is final.

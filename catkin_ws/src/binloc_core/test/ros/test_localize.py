@@ -10,6 +10,7 @@ import rostest
 import tf2_ros
 from actionlib_msgs.msg import GoalStatus
 from binloc_msgs.msg import LocalizeAction, LocalizeGoal
+from estimate_in_odom import estimate_in_odom
 
 
 class LocalizeTest(unittest.TestCase):
@@ -36,12 +37,7 @@ class LocalizeTest(unittest.TestCase):
         self.assertTrue(feedback, 'no feedback')
         self.assertGreater(feedback[0], result.estimate.entropy)
         # The estimate is in the head frame at its window's time: into odom with tf.
-        t = tf_buffer.lookup_transform('odom', 'head', result.estimate.header.stamp, rospy.Duration(2.0))
-        q = t.transform.rotation
-        yaw = 2.0 * math.atan2(q.z, q.w)
-        hx, hy = result.estimate.mean
-        x = t.transform.translation.x + math.cos(yaw) * hx - math.sin(yaw) * hy
-        y = t.transform.translation.y + math.sin(yaw) * hx + math.cos(yaw) * hy
+        x, y = estimate_in_odom(tf_buffer, result.estimate)
         error = math.hypot(x - truth[0], y - truth[1])
         rospy.loginfo('Localize: %s, entropy %.2f after %d feedbacks, estimate (%.3f, %.3f), truth (%.3f, %.3f), '
                       'error %.3f m', strategy, result.estimate.entropy, len(feedback), x, y, truth[0], truth[1], error)
