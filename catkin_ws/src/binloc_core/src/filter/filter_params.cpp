@@ -15,6 +15,8 @@ std::string FilterParams::validate() const {
   if (!(prune_weight >= 0.0 && prune_weight < 1.0)) e << "prune_weight must be in [0, 1); ";
   if (max_hypotheses < 1) e << "max_hypotheses must be >= 1; ";
   if (!(merge_distance >= 0.0)) e << "merge_distance must be >= 0; ";
+  if (!(outlier_gate_sigma > 0.0)) e << "outlier_gate_sigma must be > 0; ";
+  if (reinit_after_outliers < 1) e << "reinit_after_outliers must be >= 1; ";
   if (!(ukf_alpha > 0.0)) e << "ukf_alpha must be > 0; ";
   if (!(ukf_alpha * ukf_alpha * (2.0 + ukf_kappa) > 0.0)) e << "ukf_kappa must be > -2 (n + lambda > 0); ";
   const std::string l = likelihood.validate();

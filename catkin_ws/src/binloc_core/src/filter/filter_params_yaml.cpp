@@ -12,7 +12,8 @@ void readSection(const YAML::Node& section, FilterParams& p) {
   rejectUnknownKeys(section, "filter",
                     {"odometry_translation_variance", "odometry_rotation_variance", "source_motion_density",
                      "range_min", "range_max", "range_count", "initial_radial_sigma_per_spacing", "prune_weight",
-                     "max_hypotheses", "merge_distance", "ukf_alpha", "ukf_beta", "ukf_kappa", "likelihood_mixture"});
+                     "max_hypotheses", "merge_distance", "outlier_gate_sigma", "reinit_after_outliers", "ukf_alpha", "ukf_beta",
+                     "ukf_kappa", "likelihood_mixture"});
   readOptional(section, "odometry_translation_variance", p.odometry_translation_variance);
   readOptional(section, "odometry_rotation_variance", p.odometry_rotation_variance);
   readOptional(section, "source_motion_density", p.source_motion_density);
@@ -23,6 +24,8 @@ void readSection(const YAML::Node& section, FilterParams& p) {
   readOptional(section, "prune_weight", p.prune_weight);
   readOptional(section, "max_hypotheses", p.max_hypotheses);
   readOptional(section, "merge_distance", p.merge_distance);
+  readOptional(section, "outlier_gate_sigma", p.outlier_gate_sigma);
+  readOptional(section, "reinit_after_outliers", p.reinit_after_outliers);
   readOptional(section, "ukf_alpha", p.ukf_alpha);
   readOptional(section, "ukf_beta", p.ukf_beta);
   readOptional(section, "ukf_kappa", p.ukf_kappa);

@@ -36,6 +36,7 @@ GmSrUkf::GmSrUkf(const FilterParams& params, MeasurementFunction measurement)
 void GmSrUkf::reset() {
   tracks_.clear();
   mixture_.clear();
+  consecutive_outliers_ = 0;
   last_log_evidence_ = 0.0;
 }
 
@@ -112,6 +113,7 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
     return;
   }
   candidates_.clear();
+  double closest = std::numeric_limits<double>::infinity();  // smallest squared normalised innovation
   for (const Track& prior : tracks_) {
     for (const LikelihoodComponent& c : likelihood) {
       if (candidates_.size() == candidates_.capacity()) break;
@@ -121,11 +123,21 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
         ++health_.failed_innovations;  // no predictive density: the pair says nothing
         continue;
       }
+      closest = std::min(closest, u.innovation * u.innovation / u.innovation_var);
       if (!u.ok) ++health_.failed_downdates;  // t.g is still the prior: its weight is still right
       t.log_weight = prior.log_weight + std::log(c.weight) + logNormal(u.innovation, u.innovation_var);
       candidates_.push_back(t);
     }
   }
+  if (!candidates_.empty() && closest > params_.outlier_gate_sigma * params_.outlier_gate_sigma) {
+    ++outlier_windows_;  // keep the prediction
+    if (++consecutive_outliers_ >= params_.reinit_after_outliers) {
+      ++reinitialisations_;
+      selfInitialise(likelihood);
+    }
+    return;
+  }
+  consecutive_outliers_ = 0;
   // tracks_ weights are normalised, so the candidates' total is the predicted likelihood.
   double log_evidence = 0.0;
   if (candidates_.empty() || !normaliseLogWeights(candidates_, &log_evidence)) {
@@ -140,6 +152,7 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
 
 void GmSrUkf::selfInitialise(const LikelihoodMixture& likelihood) {
   tracks_.clear();
+  consecutive_outliers_ = 0;
   const int n = params_.range_count;
   const double ratio = std::pow(params_.range_max / params_.range_min, 1.0 / (n - 1));
   // Gap between neighbours around range r on a log grid: r (ratio - 1/ratio) / 2 on average.

@@ -301,8 +301,11 @@ TEST(BadNumbers, AFailedDowndateKeepsThePriorWeightedByItsPredictedLikelihood) {
 TEST(BadNumbers, WeightsFarInTheTailStayFiniteAndNormalised) {
   // Both hypotheses lie ~7000 predicted standard deviations from the measurement: their
   // likelihoods, exp(-2.25e7), underflow to zero in linear arithmetic. The log-domain weights
-  // keep their ratio, exp(2).
-  GmSrUkf filter(exactParams(), yOnly);
+  // keep their ratio, exp(2). The outlier gate, which would refuse a window that far from
+  // every hypothesis, is opened wide: this test is about the weights' arithmetic.
+  FilterParams fp = exactParams();
+  fp.outlier_gate_sigma = 1e6;
+  GmSrUkf filter(fp, yOnly);
   const double z = 3.0, r = 1e-7, s = 1e-7 + r, d = 2.0 * s / z;
   filter.initialise({hypothesis(0.5, 1.0, 0.0, 1e-7, 0.0, 1e-7), hypothesis(0.5, 1.0, d, 1e-7, 0.0, 1e-7)});
   LikelihoodMixture lik;

@@ -246,3 +246,74 @@ TEST(GmSrUkf, RejectsBadParameters) {
   GmSrUkf ok{FilterParams{}};
   EXPECT_THROW(ok.initialise({hypothesis(1.0, 0.0, 0.0, 1.0, 2.0, 1.0)}), std::invalid_argument);  // not PD
 }
+
+namespace {
+
+// The front/back pair of peaks a static source at `deg` gives (the mirror about the ears' axis).
+LikelihoodMixture frontBackPair(double deg, double sigma_deg = 3.0) {
+  LikelihoodMixture lik;
+  lik.add({deg2rad(deg), deg2rad(sigma_deg), 0.5});
+  lik.add({frontBackMirror(deg2rad(deg)), deg2rad(sigma_deg), 0.5});
+  return lik;
+}
+
+// Bearings (deg) of the hypotheses that carry at least `min_weight`.
+std::vector<double> heavyBearings(const GmSrUkf& filter, double min_weight) {
+  std::vector<double> out;
+  for (const Hypothesis& h : filter.hypotheses())
+    if (h.weight >= min_weight) out.push_back(rad2deg(std::atan2(h.gaussian.mean.y(), h.gaussian.mean.x())));
+  return out;
+}
+
+}  // namespace
+
+// A window no hypothesis can explain is not assimilated: the posterior stays where it was
+// (a UKF update would drag every hypothesis along its bearing towards the far peak).
+TEST(GmSrUkf, AnOutlierWindowIsNotAssimilated) {
+  GmSrUkf filter(FilterParams{});
+  for (int i = 0; i < 20; ++i) filter.update(frontBackPair(40.0));
+  const Gaussian2 before = filter.momentMatched();
+  filter.update(frontBackPair(-70.0));  // 110 deg away from either side
+  EXPECT_EQ(filter.outlierWindows(), 1u);
+  EXPECT_EQ(filter.reinitialisations(), 0u);
+  EXPECT_NEAR((filter.momentMatched().mean - before.mean).norm(), 0.0, 1e-12);
+  filter.update(frontBackPair(40.5));  // consistent again: assimilated, the outlier run is over
+  EXPECT_GT((filter.momentMatched().mean - before.mean).norm(), 0.0);
+  filter.update(frontBackPair(-70.0));
+  filter.update(frontBackPair(-70.0));
+  EXPECT_EQ(filter.outlierWindows(), 3u);
+  EXPECT_EQ(filter.reinitialisations(), 0u);  // two in a row only
+}
+
+// The source jumps (the soak's re-placement, where the first windows after a reset still held
+// the old source): after reinit_after_outliers windows that no hypothesis explains the filter
+// starts over along the new peaks, with both front/back sides, instead of following the far
+// peak of one side with the hypotheses of the old direction (which ended on the mirror side).
+TEST(GmSrUkf, ASourceThatJumpsStartsTheFilterOver) {
+  FilterParams fp;
+  GmSrUkf filter(fp);
+  for (int i = 0; i < 20; ++i) filter.update(frontBackPair(138.0));
+  for (int i = 0; i < fp.reinit_after_outliers; ++i) {
+    EXPECT_EQ(filter.reinitialisations(), 0u) << i;
+    filter.update(frontBackPair(-19.0));
+  }
+  EXPECT_EQ(filter.reinitialisations(), 1u);
+  const std::vector<double> bearings = heavyBearings(filter, 1e-3);
+  ASSERT_EQ(bearings.size(), static_cast<size_t>(2 * fp.range_count));
+  int front = 0, back = 0;
+  for (double b : bearings) {
+    front += std::abs(b - (-19.0)) < 1e-9;
+    back += std::abs(b - (-161.0)) < 1e-9;
+  }
+  EXPECT_EQ(front, fp.range_count);
+  EXPECT_EQ(back, fp.range_count);
+}
+
+TEST(GmSrUkf, RefusesABadOutlierGate) {
+  FilterParams fp;
+  fp.outlier_gate_sigma = 0.0;
+  EXPECT_NE(fp.validate().find("outlier_gate_sigma"), std::string::npos);
+  fp = FilterParams{};
+  fp.reinit_after_outliers = 0;
+  EXPECT_NE(fp.validate().find("reinit_after_outliers"), std::string::npos);
+}

@@ -25,6 +25,14 @@ struct FilterParams {
   double prune_weight = 1e-4;   ///< hypotheses lighter than this (normalised) are dropped
   int max_hypotheses = 64;      ///< the heaviest are kept
   double merge_distance = 1.0;  ///< Mahalanobis distance under which a hypothesis joins a heavier one
+  // Outliers and a source that jumps. A window whose every peak lies more than
+  // outlier_gate_sigma innovation standard deviations from every hypothesis is an outlier: it
+  // is not assimilated (a UKF update would drag the hypotheses along their bearing towards a
+  // direction they cannot explain and collapse them there). After reinit_after_outliers
+  // outliers in a row the source has moved (another talker, the source carried away, or a
+  // start from stale audio): the filter starts over from the window, along each of its peaks.
+  double outlier_gate_sigma = 6.0;
+  int reinit_after_outliers = 3;
 
   // Scaled unscented transform (alpha, beta, kappa); n + kappa = 3 matches a Gaussian's kurtosis.
   double ukf_alpha = 1.0;

@@ -8,7 +8,8 @@
 //            theta = atan2(y, x); every (hypothesis i, component j) pair gets a square-root UKF
 //            update and the weight w_i c_j N(mu_j; theta_hat_ij, S_ij + sigma_j^2); then prune,
 //            merge, and keep the heaviest.
-//   The first non-empty update self-initialises the mixture along each peak's bearing.
+//   The first non-empty update self-initialises the mixture along each peak's bearing; a window
+//   that no hypothesis can explain is gated out, and a run of them starts the filter over.
 // Bad numbers never poison it (issue 11): a likelihood with a non-finite or zero-width
 // component, a non-finite head motion, a pair update whose innovation is undefined or whose
 // covariance downdate fails, and a hypothesis whose numbers became non-finite or singular are
@@ -16,6 +17,7 @@
 // in health(); the mixture stays finite and normalised, and if nothing usable is left the
 // filter starts over.
 // predict() and update() do not allocate: all storage is reserved at construction.
+#include <cstdint>
 #include <vector>
 
 #include "binloc/common/gaussian_mixture.h"
@@ -58,6 +60,10 @@ class GmSrUkf {
   double lastLogEvidence() const { return last_log_evidence_; }
   /// The numerical faults met since construction, by cause (reset() keeps the counts).
   const FilterHealth& health() const { return health_; }
+  /// Windows not assimilated as outliers, and restarts after reinit_after_outliers of them in
+  /// a row (FilterParams::outlier_gate_sigma), since construction (reset() keeps the counts).
+  std::uint64_t outlierWindows() const { return outlier_windows_; }
+  std::uint64_t reinitialisations() const { return reinitialisations_; }
   const FilterParams& params() const { return params_; }
 
  private:
@@ -87,6 +93,8 @@ class GmSrUkf {
   Mixture mixture_;                // tracks_ with explicit covariances, for the callers
   double last_log_evidence_ = 0.0;
   FilterHealth health_;
+  int consecutive_outliers_ = 0;
+  std::uint64_t outlier_windows_ = 0, reinitialisations_ = 0;
 };
 
 }  // namespace binloc
