@@ -87,7 +87,9 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   fftw_complex* packed_bins = fftw_alloc_complex(n);
   const fftw_plan model_plan = withFftwPlanner(
       [&] { return fftw_plan_dft_1d(static_cast<int>(n), packed, packed_bins, FFTW_FORWARD, FFTW_ESTIMATE); });
-  std::fill(packed[0], packed[0] + 2 * n, 0.0);  // the HRIRs (taps <= N) are zero-padded
+  // The HRIRs (taps <= N) are zero-padded. fftw_complex is double[2]: fill the n pairs as 2n
+  // doubles (indexing packed[0] past its 2 elements is undefined behaviour, UBSan says so).
+  std::fill_n(reinterpret_cast<double*>(packed), 2 * n, 0.0);
   for (size_t g = 0; g < grid; ++g) {
     const std::vector<float>&left = hrtf.left(g), &right = hrtf.right(g);
     for (size_t m = 0; m < 3; ++m) {
@@ -427,14 +429,9 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   r.peak_azimuth.clear();
   r.peak_log_likelihood.clear();
 
-  // Bad numbers and digital silence carry no direction: report them, keep the state.
-  double energy = 0.0;
-  bool finite = true;
-  for (size_t i = 0; i < 2 * frames; ++i) {
-    finite = finite && std::isfinite(x[i]);
-    energy += static_cast<double>(x[i]) * x[i];
-  }
-  if (!finite || !(energy > 0.0) || !std::isfinite(energy)) {
+  // Bad numbers, digital silence and a window with no energy in the analysis band (a DC offset
+  // alone, say) carry no direction: report them, keep the state.
+  const auto refuse = [this, &r]() -> const WindowResult& {
     r.valid = false;
     r.active = false;
     r.statistic = 0.0;
@@ -442,8 +439,14 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
     r.best_azimuth = 0.0;
     r.noise_variance = noise_variance_bin_ / window_energy_;
     return r;
+  };
+  double energy = 0.0;
+  bool finite = true;
+  for (size_t i = 0; i < 2 * frames; ++i) {
+    finite = finite && std::isfinite(x[i]);
+    energy += static_cast<double>(x[i]) * x[i];
   }
-  r.valid = true;
+  if (!finite || !(energy > 0.0) || !std::isfinite(energy)) return refuse();
 
   const size_t k = bins();
   // Activity statistic: the energy captured by the best direction on the frame grid (first
@@ -453,6 +456,10 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   // and -14 dB, about 0.1 dB).
   Eigen::Index best = 0;
   const double grid_total = analyse(x, 0);
+  // Band energy (~ the band's share of the window's energy times window_energy_) below 1e-12
+  // of the whole is float rounding, not signal; at 0 the noise variance below would be 0/0.
+  if (!(grid_total > 1e-12 * window_energy_ * energy)) return refuse();
+  r.valid = true;
   const double captured = grid_total - residual_.minCoeff(&best);
   const double total = realign(x, best, grid_total);
   const double min_residual = residual_[best];

@@ -307,6 +307,24 @@ TEST(AzimuthEstimator, ReportsBadSamplesWithoutPoisoningItsState) {
   EXPECT_TRUE(std::isfinite(est.process(x.data(), est.windowFrames()).noise_variance));
 }
 
+// A window whose energy lies outside the analysis band (a DC offset, the fuzzer's find: as the
+// first window it set the noise variance to 0 and the likelihood to 0/0) carries no direction:
+// refused like silence, and the estimator goes on with finite numbers.
+TEST(AzimuthEstimator, RefusesAWindowWithNoEnergyInTheBand) {
+  const double fs = kemar().sampleRate();
+  AzimuthEstimator est(kemar(), fs);
+  std::vector<float> dc(2 * est.windowFrames(), -1.0f);
+  const WindowResult& r = est.process(dc.data(), est.windowFrames());
+  EXPECT_FALSE(r.valid);
+  EXPECT_FALSE(r.active);
+  for (double l : r.log_likelihood) EXPECT_EQ(l, 0.0);
+  feedNoise(est, 0.01, 1, 3);
+  const WindowResult& next = est.process(dc.data(), est.windowFrames());
+  EXPECT_FALSE(next.valid);
+  EXPECT_GT(next.noise_variance, 0.0);
+  EXPECT_TRUE(std::isfinite(next.noise_variance));
+}
+
 // A band reaching DC and Nyquist is clipped to the complex bins (the 3-term Hann spectra read one
 // bin either side): no out-of-range read, a finite likelihood.
 TEST(AzimuthEstimator, FullBandIsClippedToComplexBins) {

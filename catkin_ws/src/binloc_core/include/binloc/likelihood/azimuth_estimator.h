@@ -45,7 +45,8 @@ struct WindowResult {
   double best_azimuth = 0.0;
   std::vector<double> peak_azimuth;     ///< local maxima of L (refined), strongest first (= best_azimuth), rad
   std::vector<double> peak_log_likelihood;  ///< L at those peaks (<= 0)
-  bool valid = false;      ///< false: non-finite samples or a silent (all-zero) window; the
+  bool valid = false;      ///< false: non-finite samples, a silent (all-zero) window, or no
+                           ///< energy in the analysis band (a DC offset alone); the
                            ///< likelihood is then flat, no peaks, inactive, noise kept
   bool active = false;     ///< statistic > threshold: a source is present
   double statistic = 0.0;  ///< C(best azimuth) in units of the noise variance per bin, on the
