@@ -16,7 +16,7 @@ float64 audio_age              # s since the newest audio chunk arrived; -1 befo
 uint64 nonfinite_chunks        # audio chunks holding NaN or Inf samples
 uint64 nonfinite_samples       # the NaN or Inf samples in them
 uint64 nonfinite_windows       # stage-1 windows not analysed: they held non-finite samples
-uint64 silent_windows          # stage-1 windows not analysed: digital silence (zero energy)
+uint64 silent_windows          # stage-1 windows not analysed: digital silence, or no energy in its band
 uint64 nonfinite_inputs        # head poses (tf) or neck positions that were not finite: ignored
 uint64 posterior_rejections    # non-finite posteriors: not published, filter reset (e_nonfinite_posterior)
 uint64 filter_invalid_likelihood_points  # log-likelihood grid points that were NaN or +inf

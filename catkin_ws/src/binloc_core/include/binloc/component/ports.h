@@ -91,7 +91,7 @@ struct StatePort {
   // Bad numbers, each detected, counted and skipped (issue 11):
   std::uint64_t nonfinite_chunks = 0, nonfinite_samples = 0;  // audio chunks holding NaN/Inf samples
   std::uint64_t nonfinite_windows = 0;  // windows stage 1 refused: they held non-finite samples
-  std::uint64_t silent_windows = 0;     // windows stage 1 refused: digital silence (zero energy)
+  std::uint64_t silent_windows = 0;     // windows stage 1 refused: digital silence, or nothing in its band
   std::uint64_t nonfinite_inputs = 0;   // head poses or neck positions that were not finite: ignored
   std::uint64_t posterior_rejections = 0;  // non-finite posteriors: not published, filter reset
   FilterHealth filter;                  // the filter's own numerical faults
