@@ -14,6 +14,7 @@
 #include <rosbag/view.h>
 #include <tf2/buffer_core.h>
 #include <tf2/exceptions.h>
+#include <tf2/utils.h>
 #include <tf2_msgs/TFMessage.h>
 
 namespace binloc {
@@ -69,9 +70,7 @@ double longestGap(const std::vector<ros::Time>& stamps, const ros::Time& from, c
 }
 
 Pose2 planarPose(const geometry_msgs::TransformStamped& t) {
-  const auto& q = t.transform.rotation;
-  return {t.transform.translation.x, t.transform.translation.y,
-          std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))};
+  return {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
 }
 
 }  // namespace
