@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/gm_sr_ukf.h"
 
 using namespace binloc;

@@ -18,6 +18,11 @@
 namespace binloc_core {
 
 using namespace binloc::component;
+using binloc::rt::applyRealtime;
+using binloc::rt::monotonicNowNs;
+using binloc::rt::RealtimeOptions;
+using binloc::rt::RealtimeStatus;
+using binloc::rt::TaskStats;
 
 namespace {
 const char* kPosteriorChannel = "BINLOC_POSTERIOR";
@@ -127,8 +132,8 @@ void BinlocNodelet::onInit() {
     }
   }
   if (!timing_log.empty()) {
-    timing_log_.open(timing_log);
-    if (!timing_log_) NODELET_WARN("binloc: cannot write the timing log %s; going on without it", timing_log.c_str());
+    const std::string error = timing_.openLog(timing_log);
+    if (!error.empty()) NODELET_WARN("binloc: %s; going on without it (check the timing_log parameter)", error.c_str());
   }
 
   // ---- services
@@ -354,12 +359,7 @@ void BinlocNodelet::publisherLoop() {
       last_state_ = component_->statePort().front();
       toMsg(last_state_, state);
       state_pub_.publish(state);
-      if (timing_log_ && last_state_.task_count == 2) {  // seq, filter jitter, compute times, misses, cycles
-        timing_log_ << "state," << last_state_.header.seq << ',' << last_state_.tasks[0].jitter_last_ns << ','
-                    << last_state_.tasks[0].compute_last_ns << ',' << last_state_.tasks[1].compute_last_ns << ','
-                    << last_state_.tasks[0].deadline_misses << ',' << last_state_.tasks[1].deadline_misses << ','
-                    << last_state_.tasks[0].cycles << '\n';
-      }
+      timing_.stateRead(last_state_);
     }
     diagnostics_->update();
   }
@@ -375,14 +375,7 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
     std::lock_guard<std::mutex> lock(lcm_mutex_);
     lcm_->publish(kPosteriorChannel, &lcm_msg);
   }
-  const std::int64_t published = monotonicNowNs();
-  if (port.header.audio_arrival_ns > 0) {
-    posterior_latency_.add((published - port.header.audio_arrival_ns) * 1e-9);
-    if (timing_log_) {
-      timing_log_ << "posterior," << port.header.seq << ',' << port.header.audio_arrival_ns << ',' << published << ','
-                  << port.header.release_ns << '\n';
-    }
-  }
+  timing_.posteriorPublished(port.header, monotonicNowNs());
 
   head_path_.push_back(port.head_in_odom);
   if (head_path_.size() > max_path_) head_path_.pop_front();
@@ -432,14 +425,7 @@ void BinlocNodelet::publishCommand(const CommandPort& port) {
     std::lock_guard<std::mutex> lock(lcm_mutex_);
     lcm_->publish(kCommandChannel, &lcm_msg);
   }
-  if (port.header.audio_arrival_ns > 0) {
-    const std::int64_t published = monotonicNowNs();
-    command_latency_.add((published - port.header.audio_arrival_ns) * 1e-9);
-    if (timing_log_) {
-      timing_log_ << "command," << port.header.seq << ',' << port.header.audio_arrival_ns << ',' << published << ','
-                  << port.header.release_ns << '\n';
-    }
-  }
+  timing_.commandPublished(port.header, monotonicNowNs());
 }
 
 void BinlocNodelet::publishNeckLcm() {
@@ -528,18 +514,20 @@ void BinlocNodelet::diagnoseInputs(diagnostic_updater::DiagnosticStatusWrapper& 
 }
 
 void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  if (posterior_latency_.count() == 0) {
+  const PublishTiming::Latency posterior = timing_.posteriorLatency();
+  if (posterior.count == 0) {
     status.summary(diagnostic_msgs::DiagnosticStatus::STALE, "no posterior yet");
     return;
   }
-  const double p99 = posterior_latency_.percentile(0.99);
+  const double p99 = posterior.p99;
   status.summaryf(p99 <= 0.005 ? diagnostic_msgs::DiagnosticStatus::OK : diagnostic_msgs::DiagnosticStatus::WARN,
                   "audio-to-posterior p99 %.2f ms", p99 * 1e3);
-  status.add("audio-to-posterior p50 (ms)", posterior_latency_.percentile(0.5) * 1e3);
+  status.add("audio-to-posterior p50 (ms)", posterior.p50 * 1e3);
   status.add("audio-to-posterior p99 (ms)", p99 * 1e3);
-  if (command_latency_.count() > 0) {
-    status.add("audio-to-command p50 (ms)", command_latency_.percentile(0.5) * 1e3);
-    status.add("audio-to-command p99 (ms)", command_latency_.percentile(0.99) * 1e3);
+  const PublishTiming::Latency command = timing_.commandLatency();
+  if (command.count > 0) {
+    status.add("audio-to-command p50 (ms)", command.p50 * 1e3);
+    status.add("audio-to-command p99 (ms)", command.p99 * 1e3);
   }
 }
 

@@ -21,7 +21,6 @@
 
 #include <atomic>
 #include <deque>
-#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <memory>
@@ -29,8 +28,8 @@
 #include <thread>
 
 #include "binloc/component/component.h"
+#include "binloc/component/publish_timing.h"
 #include "port_messages.h"
-#include "rolling_percentiles.h"
 
 namespace binloc_core {
 
@@ -107,8 +106,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::deque<binloc::Pose2> head_path_;
   binloc::component::StatePort last_state_;
   std::uint64_t bad_numbers_reported_ = 0, rejections_reported_ = 0;  // at the last diagnostics report
-  RollingPercentiles posterior_latency_{1200}, command_latency_{600};
-  std::ofstream timing_log_;
+  binloc::component::PublishTiming timing_;
 };
 
 }  // namespace binloc_core

@@ -86,7 +86,7 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
   msg.header.stamp = ros::Time::now();
   msg.tasks.resize(port.task_count);
   for (std::size_t i = 0; i < port.task_count; ++i) {
-    const TaskStats& t = port.tasks[i];
+    const binloc::rt::TaskStats& t = port.tasks[i];
     binloc_msgs::TaskState& m = msg.tasks[i];
     m.name = t.name;
     m.period = t.period_ns * 1e-9;

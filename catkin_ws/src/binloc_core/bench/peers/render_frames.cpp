@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"

@@ -13,7 +13,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/render/binaural_renderer.h"
 

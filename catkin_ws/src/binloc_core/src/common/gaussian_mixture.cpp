@@ -5,7 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

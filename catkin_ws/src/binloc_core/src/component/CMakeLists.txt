@@ -8,21 +8,20 @@ add_library(binloc_component
   component.cpp
   exception.cpp
   maths_pipeline.cpp
-  periodic.cpp
   ports.cpp
-  pose_history.cpp)
-target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter
+  pose_history.cpp
+  publish_timing.cpp)
+target_link_libraries(binloc_component PUBLIC binloc_rt binloc_common binloc_hrtf binloc_likelihood binloc_filter
   binloc_control Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)
   set(component_test_dir ${PROJECT_SOURCE_DIR}/test/component)
   catkin_add_gtest(test_component
-    ${component_test_dir}/test_hand_off.cpp
     ${component_test_dir}/test_activity.cpp
     ${component_test_dir}/test_attributes.cpp
     ${component_test_dir}/test_audio_input.cpp
     ${component_test_dir}/test_pose_history.cpp
-    ${component_test_dir}/test_periodic.cpp
+    ${component_test_dir}/test_publish_timing.cpp
     ${component_test_dir}/test_component.cpp
     ${component_test_dir}/test_bad_numbers.cpp)
   target_link_libraries(test_component binloc_component gtest_main)

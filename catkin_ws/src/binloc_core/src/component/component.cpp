@@ -1,18 +1,15 @@
 #include "binloc/component/component.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <ctime>
 #include <stdexcept>
 
 namespace binloc {
 namespace component {
 
 namespace {
-constexpr std::int64_t kNsPerSec = 1000000000;
 double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 
 void copyName(char* dst, const char* src) { std::snprintf(dst, kNameSize, "%s", src); }
@@ -32,23 +29,19 @@ Component::Component(std::unique_ptr<Pipeline> pipeline, const Attributes& attri
       poses_(options.pose_history),
       window_(2 * pipeline_->windowFrames()),
       events_(16),
-      executive_(options.filter_period_ns) {
+      executive_(options.filter_period_ns, rt::Timeline{options.clock, rt::sleepUntilNs}) {
   const std::string bad = validate(attributes, strategies_);
   if (!bad.empty()) throw std::invalid_argument(bad);
-  sem_init(&cycle_done_, 0, 0);
   pipeline_->selectStrategy(attrs_.strategy);
   executive_.addTask("filter", 1, [this](std::int64_t release) { filterTask(release); });
   executive_.addTask("control", options.control_multiple, [this](std::int64_t release) { controlTask(release); });
   executive_.setCycleHook([this](std::int64_t release) { cycleEnd(release); });
 }
 
-Component::~Component() {
-  stop();
-  sem_destroy(&cycle_done_);
-}
+Component::~Component() { stop(); }
 
-void Component::start(const RealtimeOptions& rt, std::function<void(const RealtimeStatus&)> on_realtime) {
-  executive_.start(rt, [this, on_realtime](const RealtimeStatus& status) {
+void Component::start(const rt::RealtimeOptions& options, std::function<void(const rt::RealtimeStatus&)> on_realtime) {
+  executive_.start(options, [this, on_realtime](const rt::RealtimeStatus& status) {
     rt_fifo_ = status.fifo;
     rt_locked_ = status.memory_locked;
     if (on_realtime) on_realtime(status);
@@ -186,19 +179,24 @@ void Component::awaitOverdueChunk(std::int64_t release_ns) {
   // The grid is locked phase_margin after the chunk arrivals; a chunk later than that (the
   // driver's or the transport's jitter) would leave this step with audio one chunk old. Wait
   // for it in short sleeps, bounded by late_chunk_grace; a stream that stopped costs at most
-  // the grace per step.
+  // the grace per step. Lateness and grace are measured on the one clock of the arrivals and
+  // the releases.
   if (newest_arrival_ns_ == 0 || newest_chunk_period_ns_ <= 0) return;
   const std::int64_t give_up = release_ns + static_cast<std::int64_t>(attrs_.late_chunk_grace * 1e9);
-  const timespec step = {0, 100000};  // 0.1 ms
+  constexpr std::int64_t kStepNs = 100000;  // 0.1 ms
   bool waited = false;
-  while (options_.clock() - newest_arrival_ns_ > newest_chunk_period_ns_ && monotonicNowNs() < give_up) {
-    clock_nanosleep(CLOCK_MONOTONIC, 0, &step, nullptr);
+  for (;;) {
+    const std::int64_t now = options_.clock();
+    if (now - newest_arrival_ns_ <= newest_chunk_period_ns_ || now >= give_up) {
+      if (waited) {
+        ++late_chunk_waits_;
+        executive_.markComputeStart(now);
+      }
+      return;
+    }
+    rt::sleepForNs(kStepNs);
     drainInputs();
     waited = true;
-  }
-  if (waited) {
-    ++late_chunk_waits_;
-    executive_.markComputeStart();
   }
 }
 
@@ -386,7 +384,7 @@ void Component::stopCodel() {
 
 void Component::cycleEnd(std::int64_t) {
   StatePort& s = state_.back();
-  const std::vector<TaskStats>& stats = executive_.stats();
+  const std::vector<rt::TaskStats>& stats = executive_.stats();
   s.task_count = std::min(stats.size(), s.tasks.size());
   for (std::size_t i = 0; i < s.task_count; ++i) s.tasks[i] = stats[i];
   s.header.seq = ++state_seq_;
@@ -413,23 +411,11 @@ void Component::cycleEnd(std::int64_t) {
   s.memory_locked = rt_locked_.load(std::memory_order_relaxed);
   copyName(s.strategy, attrs_.strategy);
   state_.publish();
-  sem_post(&cycle_done_);
+  cycle_done_.post();
 }
 
-bool Component::waitForCycle(std::int64_t timeout_ns) {
-  timespec deadline;
-  clock_gettime(CLOCK_REALTIME, &deadline);
-  const std::int64_t ns = static_cast<std::int64_t>(deadline.tv_nsec) + timeout_ns;
-  deadline.tv_sec += static_cast<time_t>(ns / kNsPerSec);
-  deadline.tv_nsec = static_cast<long>(ns % kNsPerSec);
-  while (sem_timedwait(&cycle_done_, &deadline) != 0) {
-    if (errno != EINTR) return false;
-  }
-  // Several cycles may have ended since the last wait: one wake-up serves them all.
-  while (sem_trywait(&cycle_done_) == 0) {
-  }
-  return true;
-}
+// Several cycles may have ended since the last wait: one wake-up serves them all.
+bool Component::waitForCycle(std::int64_t timeout_ns) { return cycle_done_.waitFor(timeout_ns); }
 
 }  // namespace component
 }  // namespace binloc

@@ -1,6 +1,6 @@
 #include "binloc/component/pose_history.h"
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 namespace component {

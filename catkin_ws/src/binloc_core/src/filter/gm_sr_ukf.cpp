@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <sstream>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

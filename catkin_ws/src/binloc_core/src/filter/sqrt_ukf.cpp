@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

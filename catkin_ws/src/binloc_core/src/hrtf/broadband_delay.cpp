@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
 
 namespace binloc {

@@ -9,7 +9,7 @@
 
 #include <mysofa.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/broadband_delay.h"
 #include "binloc/hrtf/real_dft.h"
 

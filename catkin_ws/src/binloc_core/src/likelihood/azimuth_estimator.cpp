@@ -9,7 +9,7 @@
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/normal_distribution.hpp>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/likelihood/stft_noise_law.h"

@@ -3,7 +3,7 @@
 #include <complex>
 #include <stdexcept>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
 
 namespace binloc {

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 namespace {

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <complex>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
 
 namespace binloc {

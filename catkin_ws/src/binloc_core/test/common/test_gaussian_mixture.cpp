@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/common/gaussian_mixture.h"
 
 using namespace binloc;

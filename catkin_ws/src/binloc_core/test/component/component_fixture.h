@@ -10,21 +10,23 @@
 #include <memory>
 #include <string>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/component/component.h"
 #include "scripted_pipeline.h"
 
 namespace binloc {
 namespace component {
 
-inline std::int64_t g_now = 0;  // the scripted clock, ns
-inline std::int64_t scriptedClock() { return g_now; }
+inline std::int64_t g_now = 0;   // the scripted clock, ns
+inline std::int64_t g_tick = 0;  // how far each reading moves it on (0: it stands still)
+inline std::int64_t scriptedClock() { return g_now += g_tick; }
 constexpr std::int64_t kMs = 1000000;
 
 class ComponentTest : public ::testing::Test {
  protected:
   ComponentTest() {
     g_now = 1000 * kMs;
+    g_tick = 0;
     ComponentOptions options;
     options.clock = scriptedClock;
     Attributes attributes;

@@ -41,7 +41,7 @@ class RenderedFeed {
       AudioChunk* slot = component.beginAudio();
       ASSERT_NE(slot, nullptr);
       slot->stamp = t0;
-      slot->arrival_ns = monotonicNowNs();
+      slot->arrival_ns = rt::monotonicNowNs();
       slot->first_sample_index = index_;
       slot->xrun_count = 0;
       slot->frames = kChunk;

@@ -9,7 +9,7 @@
 #include <cmath>
 #include <limits>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/component/maths_pipeline.h"
 #include "binloc/likelihood/params.h"
 #include "rendered_feed.h"

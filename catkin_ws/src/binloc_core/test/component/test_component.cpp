@@ -268,24 +268,32 @@ TEST_F(ComponentTest, TheFilterReleasesLockOntoTheChunkArrivals) {
   EXPECT_GT(script.motions.size(), 70u);  // the filter kept running while the grid moved
 }
 
-TEST_F(ComponentTest, AnOverdueChunkIsAwaitedForAtMostTheGrace) {
+TEST_F(ComponentTest, AnOverdueChunkIsAwaitedUntilTheGraceHasPassedOnTheInjectedClock) {
   Attributes a = component->attributes();
   a.phase_lock = true;
   a.late_chunk_grace = 0.004;
   ASSERT_EQ(component->setAttributes(a), "");
   cycle();  // chunks up to now; the attributes apply
   g_now += 15 * kMs;  // the next chunk (due 10 ms after the last) is 5 ms overdue
-  const std::int64_t release = monotonicNowNs();
+  const std::int64_t release = g_now;
+  g_tick = kMs;  // each reading of the clock (one per 0.1 ms sleep of the wait) moves it 1 ms on
   component->filterTask(release);
-  const std::int64_t waited = monotonicNowNs() - release;
-  EXPECT_GE(waited, 4 * kMs);
-  EXPECT_LT(waited, 40 * kMs);  // bounded (generously, for a loaded machine)
+  g_tick = 0;
+  // Given up at the first reading at or past release + grace, on the component's clock: the
+  // readings at +1, +2, +3 ms found the chunk still overdue, the one at +4 ms ended the wait.
+  // (Giving up on CLOCK_MONOTONIC instead, far past this scripted release, would not wait.)
+  EXPECT_EQ(g_now - release, 4 * kMs);
   component->cycleEnd(g_now);
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().late_chunk_waits, 1u);
-  // In time: no wait.
+  // In time: one reading, no wait.
   cycle();
-  const std::int64_t again = monotonicNowNs();
+  const std::int64_t again = g_now;
+  g_tick = kMs;
   component->filterTask(again);
-  EXPECT_LT(monotonicNowNs() - again, 4 * kMs);
+  g_tick = 0;
+  EXPECT_EQ(g_now - again, kMs);
+  component->cycleEnd(g_now);
+  ASSERT_TRUE(component->statePort().fetch());
+  EXPECT_EQ(component->statePort().front().late_chunk_waits, 1u);
 }

@@ -14,7 +14,7 @@
 #include <new>
 #include <vector>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/component/component.h"
 #include "binloc/component/maths_pipeline.h"
 #include "rendered_feed.h"

@@ -1,7 +1,7 @@
 // Head poses at the window times: interpolation and the tolerance beyond the ends.
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/component/pose_history.h"
 
 using namespace binloc;

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/common/pose2.h"
 #include "binloc/control/command_shaping.h"
 

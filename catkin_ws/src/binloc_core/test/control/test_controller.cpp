@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/common/pose2.h"
 #include "binloc/control/controller.h"
 #include "binloc/control/predicted_variance.h"

@@ -6,7 +6,7 @@
 #include <complex>
 #include <vector>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/control/itd_model.h"
 #include "binloc/hrtf/hrtf_set.h"
 

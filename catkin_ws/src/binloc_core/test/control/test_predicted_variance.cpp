@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/control/predicted_variance.h"
 
 using namespace binloc;

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/common/pose2.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/filter/likelihood_mixture.h"

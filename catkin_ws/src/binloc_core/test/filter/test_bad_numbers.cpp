@@ -9,7 +9,7 @@
 #include <ostream>
 #include <random>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/filter/likelihood_mixture.h"
 #include "scene_runner.h"

@@ -6,7 +6,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/gm_sr_ukf.h"
 
 #include "mixture_builders.h"

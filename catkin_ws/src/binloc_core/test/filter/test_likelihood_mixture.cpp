@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/likelihood_mixture.h"
 
 using namespace binloc;

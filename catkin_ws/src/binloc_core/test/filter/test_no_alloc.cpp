@@ -2,7 +2,7 @@
 // this binary counts every call of the global operator new.
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "../common/count_operator_new.h"
 

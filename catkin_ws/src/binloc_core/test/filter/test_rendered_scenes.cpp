@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <memory>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/render/binaural_renderer.h"

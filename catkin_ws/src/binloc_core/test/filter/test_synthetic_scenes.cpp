@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/filter/likelihood_mixture.h"
 #include "scene_runner.h"
 

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/broadband_delay.h"
 #include "binloc/hrtf/real_dft.h"
 #include "binloc/hrtf/hrtf_set.h"

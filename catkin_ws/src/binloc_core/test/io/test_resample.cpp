@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/io/resample.h"
 
 namespace binloc {

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/likelihood/azimuth_crb.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/gamma_law.h"

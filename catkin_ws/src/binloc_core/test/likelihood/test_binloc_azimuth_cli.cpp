@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
 #include "binloc/render/binaural_renderer.h"

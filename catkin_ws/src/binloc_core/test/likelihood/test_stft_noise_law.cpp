@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
 namespace binloc {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
 #include "binloc/render/binaural_renderer.h"
 

@@ -5,7 +5,7 @@
 #include <random>
 #include <sstream>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/replay/offline_pipeline.h"
 #include "recording.h"
 

@@ -11,7 +11,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/common/gaussian_mixture.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"

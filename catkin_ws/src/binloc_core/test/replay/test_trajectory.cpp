@@ -5,7 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/replay/trajectory.h"
 
 using namespace binloc;

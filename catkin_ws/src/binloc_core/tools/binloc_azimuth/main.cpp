@@ -17,7 +17,7 @@
 #include <iostream>
 #include <string>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"

@@ -4,7 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

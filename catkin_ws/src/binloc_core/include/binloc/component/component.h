@@ -12,8 +12,6 @@
 // counted in the state port and skipped; a non-finite posterior is never published.
 // Nothing in the periodic path allocates or blocks once the first windows have run: the audio
 // slots, pose samples, ports and the pipeline's storage are all allocated up front.
-#include <semaphore.h>
-
 #include <cstdint>
 #include <memory>
 #include <mutex>
@@ -23,12 +21,13 @@
 #include "binloc/component/attributes.h"
 #include "binloc/component/audio_input.h"
 #include "binloc/component/exception.h"
-#include "binloc/component/latest_value.h"
-#include "binloc/component/periodic.h"
 #include "binloc/component/pipeline.h"
 #include "binloc/component/pose_history.h"
 #include "binloc/component/ports.h"
-#include "binloc/component/spsc_ring.h"
+#include "binloc/rt/latest_value.h"
+#include "binloc/rt/periodic_executive.h"
+#include "binloc/rt/spsc_ring.h"
+#include "binloc/rt/wakeup.h"
 
 namespace binloc {
 namespace component {
@@ -53,9 +52,10 @@ struct ComponentOptions {
   std::size_t audio_slots = 64;              // chunks in flight (0.64 s of 10 ms chunks)
   std::size_t pose_slots = 512;
   std::size_t pose_history = 512;
-  /// CLOCK_MONOTONIC ns of the audio arrivals and of the exceptions' time-outs (tests pass a
-  /// scripted clock).
-  std::int64_t (*clock)() = monotonicNowNs;
+  /// CLOCK_MONOTONIC ns of the audio arrivals, the exceptions' time-outs, the wait for a late
+  /// chunk and the tasks' accounts. Tests that step the tasks themselves pass a scripted clock;
+  /// the thread of start() sleeps on CLOCK_MONOTONIC, so it needs this one.
+  std::int64_t (*clock)() = rt::monotonicNowNs;
 };
 
 class Component : private ActivityCodels {
@@ -65,7 +65,7 @@ class Component : private ActivityCodels {
   ~Component() override;
 
   // ---- real-time thread ----
-  void start(const RealtimeOptions& rt, std::function<void(const RealtimeStatus&)> on_realtime);
+  void start(const rt::RealtimeOptions& options, std::function<void(const rt::RealtimeStatus&)> on_realtime);
   void stop();
 
   // ---- in ports (one producer thread each: the audio callback) ----
@@ -91,19 +91,20 @@ class Component : private ActivityCodels {
   std::vector<std::string> strategies() const { return strategies_; }
 
   // ---- out ports (one reader thread: the ROS publisher) ----
-  /// Waits until the tasks have written the ports (a cycle ended) or `timeout_ns` passed.
+  /// Waits until the tasks have written the ports (a cycle ended) or `timeout_ns` of
+  /// CLOCK_MONOTONIC passed.
   bool waitForCycle(std::int64_t timeout_ns);
-  LatestValue<LikelihoodPort>& likelihoodPort() { return likelihood_; }
-  LatestValue<PosteriorPort>& posteriorPort() { return posterior_; }
-  LatestValue<CommandPort>& commandPort() { return command_; }
-  LatestValue<StatePort>& statePort() { return state_; }
+  rt::LatestValue<LikelihoodPort>& likelihoodPort() { return likelihood_; }
+  rt::LatestValue<PosteriorPort>& posteriorPort() { return posterior_; }
+  rt::LatestValue<CommandPort>& commandPort() { return command_; }
+  rt::LatestValue<StatePort>& statePort() { return state_; }
   bool nextEvent(ActivityEvent& event) { return events_.tryPop(event); }
 
   // ---- task bodies, public so that tests step the component without the thread ----
   void filterTask(std::int64_t release_ns);
   void controlTask(std::int64_t release_ns);
   void cycleEnd(std::int64_t release_ns);
-  PeriodicExecutive& executive() { return executive_; }
+  rt::PeriodicExecutive& executive() { return executive_; }
 
  private:
   struct Request {
@@ -135,13 +136,13 @@ class Component : private ActivityCodels {
   const ComponentOptions options_;
 
   // hand-offs from the non-real-time side
-  SpscRing<AudioChunk> audio_in_;
-  SpscRing<StampedPose> pose_in_;
-  SpscRing<Request> requests_;
+  rt::SpscRing<AudioChunk> audio_in_;
+  rt::SpscRing<StampedPose> pose_in_;
+  rt::SpscRing<Request> requests_;
   mutable std::mutex producers_;  // serialises the service callers (never taken by the tasks)
   std::uint32_t next_instance_ = 1;
   Attributes accepted_;         // last accepted attributes, guarded by producers_
-  LatestValue<NeckInput> neck_in_;
+  rt::LatestValue<NeckInput> neck_in_;
   std::mutex neck_writer_;
   std::atomic<std::uint64_t> audio_dropped_{0};
 
@@ -172,15 +173,15 @@ class Component : private ActivityCodels {
   std::uint64_t command_seq_ = 0, state_seq_ = 0;
 
   // out ports
-  LatestValue<LikelihoodPort> likelihood_;
-  LatestValue<PosteriorPort> posterior_;
-  LatestValue<CommandPort> command_;
-  LatestValue<StatePort> state_;
-  SpscRing<ActivityEvent> events_;
+  rt::LatestValue<LikelihoodPort> likelihood_;
+  rt::LatestValue<PosteriorPort> posterior_;
+  rt::LatestValue<CommandPort> command_;
+  rt::LatestValue<StatePort> state_;
+  rt::SpscRing<ActivityEvent> events_;
   std::atomic<bool> rt_fifo_{false}, rt_locked_{false};
-  sem_t cycle_done_;
+  rt::Wakeup cycle_done_;
 
-  PeriodicExecutive executive_;
+  rt::PeriodicExecutive executive_;
 };
 
 }  // namespace component

@@ -9,8 +9,8 @@
 
 #include "binloc/common/pose2.h"
 #include "binloc/component/exception.h"
-#include "binloc/component/task_stats.h"
 #include "binloc/filter/filter_health.h"
+#include "binloc/rt/task_stats.h"
 
 namespace binloc {
 namespace component {
@@ -80,7 +80,7 @@ const char* codelStateName(CodelState state);
 /// codel, the input health.
 struct StatePort {
   PortHeader header;
-  std::array<TaskStats, 2> tasks{};
+  std::array<rt::TaskStats, 2> tasks{};
   std::size_t task_count = 0;
   char activity[kNameSize] = "Localize";
   CodelState codel = CodelState::ether;

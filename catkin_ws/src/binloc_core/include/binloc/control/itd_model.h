@@ -23,7 +23,7 @@
 #include <string>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "binloc/common/angles.h"
+#include "binloc/rt/angles.h"
 
 namespace binloc {
 

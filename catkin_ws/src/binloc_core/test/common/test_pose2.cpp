@@ -1,25 +1,9 @@
+// Planar rigid motions: relative motion, head motion in the head frame, twist integration.
 #include <gtest/gtest.h>
 
-#include "binloc/common/angles.h"
 #include "binloc/common/pose2.h"
 
 using namespace binloc;
-
-TEST(Angles, WrapIsInHalfOpenInterval) {
-  EXPECT_DOUBLE_EQ(wrapAngle(kPi), kPi);
-  EXPECT_DOUBLE_EQ(wrapAngle(-kPi), kPi);
-  EXPECT_NEAR(wrapAngle(3 * kPi + 0.1), -kPi + 0.1, 1e-12);
-  EXPECT_NEAR(wrapAngle(-0.25), -0.25, 1e-15);
-  EXPECT_NEAR(angleDiff(deg2rad(179), deg2rad(-179)), deg2rad(-2), 1e-12);
-}
-
-TEST(Angles, FrontBackMirrorKeepsTheInterauralProjection) {
-  for (double deg : {0.0, 30.0, 90.0, 135.0, -60.0, 180.0}) {
-    const double t = deg2rad(deg), m = frontBackMirror(t);
-    EXPECT_NEAR(std::sin(m), std::sin(t), 1e-12) << deg;    // same lateral (ITD) coordinate
-    EXPECT_NEAR(std::cos(m), -std::cos(t), 1e-12) << deg;   // opposite side of the interaural axis
-  }
-}
 
 TEST(Pose2, BetweenRecoversTheRelativeMotion) {
   const Pose2 a{1.0, 2.0, 0.3}, motion{0.5, -0.2, 0.7};

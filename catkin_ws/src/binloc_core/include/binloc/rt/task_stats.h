@@ -5,7 +5,7 @@
 #include <cstdint>
 
 namespace binloc {
-namespace component {
+namespace rt {
 
 struct TaskStats {
   const char* name = "";
@@ -17,7 +17,7 @@ struct TaskStats {
   std::int64_t jitter_last_ns = 0, jitter_max_ns = 0;
 
   /// Accounts one run released at `release` whose thread woke at `wake`, that started at
-  /// `start` and ended at `end` (CLOCK_MONOTONIC, ns); its deadline is release + period.
+  /// `start` and ended at `end` (ns on the executive's timeline); its deadline is release + period.
   void record(std::int64_t release, std::int64_t wake, std::int64_t start, std::int64_t end) {
     ++cycles;
     compute_last_ns = end - start;
@@ -29,5 +29,5 @@ struct TaskStats {
   }
 };
 
-}  // namespace component
+}  // namespace rt
 }  // namespace binloc

@@ -8,7 +8,7 @@
 #include <cstdint>
 
 namespace binloc {
-namespace component {
+namespace rt {
 
 template <class T>
 class LatestValue {
@@ -49,5 +49,5 @@ class LatestValue {
   std::atomic<std::uint8_t> middle_{2};   // shared: index | fresh flag
 };
 
-}  // namespace component
+}  // namespace rt
 }  // namespace binloc

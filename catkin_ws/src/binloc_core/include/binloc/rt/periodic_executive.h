@@ -1,49 +1,38 @@
 #pragma once
 // Periodic tasks on one dedicated real-time thread, as a cyclic executive: a base period (the
-// greatest common divisor of the task periods) on an absolute CLOCK_MONOTONIC grid
-// (clock_nanosleep with TIMER_ABSTIME, so lateness never accumulates into drift); each task
-// runs every `multiple` base periods, in registration order. The thread asks for SCHED_FIFO and
-// mlockall and warns once and continues when they are not permitted.
+// greatest common divisor of the task periods) on an absolute grid (sleeps with TIMER_ABSTIME,
+// so lateness never accumulates into drift); each task runs every `multiple` base periods, in
+// registration order, and gets the deadline accounts of task_stats.h. The thread applies the
+// real-time set-up (realtime.h) first and carries on when it is refused. The component's tasks
+// and the CAN SYNC loops run on it, so all of them count misses and jitter the same way.
 #include <atomic>
 #include <cstdint>
 #include <functional>
-#include <string>
 #include <thread>
 #include <vector>
 
-#include "binloc/component/task_stats.h"
+#include "binloc/rt/clock.h"
+#include "binloc/rt/realtime.h"
+#include "binloc/rt/task_stats.h"
 
 namespace binloc {
-namespace component {
+namespace rt {
 
-/// CLOCK_MONOTONIC now, ns.
-std::int64_t monotonicNowNs();
-
-struct RealtimeOptions {
-  int fifo_priority = 80;    // SCHED_FIFO priority of the task thread; <= 0: leave SCHED_OTHER
-  bool lock_memory = true;   // mlockall(MCL_CURRENT | MCL_FUTURE)
-  int cpu = -1;              // pin the thread to this CPU; < 0: no pinning
+/// The clock an executive reads and the absolute sleep on that clock: CLOCK_MONOTONIC unless a
+/// test scripts it (plain function pointers, like ComponentOptions::clock).
+struct Timeline {
+  std::int64_t (*now)() = monotonicNowNs;
+  void (*sleep_until)(std::int64_t ns) = sleepUntilNs;
 };
-
-/// What the thread obtained; `warnings` lists what was refused (empty when all was granted).
-struct RealtimeStatus {
-  bool fifo = false;
-  bool memory_locked = false;
-  std::string warnings;
-};
-
-/// Applies `options` to the calling thread (and mlockall to the process). Never fails: a refused
-/// request is reported in the returned status, so the caller warns once and carries on.
-RealtimeStatus applyRealtime(const RealtimeOptions& options);
 
 class PeriodicExecutive {
  public:
-  /// A task body receives its absolute release time (CLOCK_MONOTONIC, ns).
+  /// A task body receives its absolute release time (ns on the timeline).
   using Body = std::function<void(std::int64_t release_ns)>;
   /// Called on the task thread after each cycle's tasks (e.g. to publish the state port).
   using CycleHook = std::function<void(std::int64_t release_ns)>;
 
-  explicit PeriodicExecutive(std::int64_t base_period_ns);
+  explicit PeriodicExecutive(std::int64_t base_period_ns, Timeline timeline = Timeline());
   ~PeriodicExecutive();
   PeriodicExecutive(const PeriodicExecutive&) = delete;
   PeriodicExecutive& operator=(const PeriodicExecutive&) = delete;
@@ -60,13 +49,16 @@ class PeriodicExecutive {
   /// From a task body only: moves the release grid by `delta_ns` from the next release on
   /// (phase locking to an external clock). Clamped to a quarter of the base period per call.
   void shiftPhase(std::int64_t delta_ns);
-  /// From a task body only: its compute time starts now (after a bounded wait for its input,
-  /// which is then not counted as compute; the deadline still counts from the release).
-  void markComputeStart() { task_start_ns_ = monotonicNowNs(); }
+  /// From a task body only: its compute time starts at `start_ns` (after a bounded wait for its
+  /// input, which is then not counted as compute; the deadline still counts from the release).
+  void markComputeStart(std::int64_t start_ns) { task_start_ns_ = start_ns; }
 
-  /// Runs one cycle at `release_ns` on the calling thread, without sleeping (tests, and the
-  /// thread's own loop). Returns the release of the next cycle.
+  /// Runs one cycle at `release_ns` on the calling thread, without sleeping (tests step the
+  /// component with it). Returns the release of the next cycle.
   std::int64_t runCycle(std::int64_t release_ns);
+  /// One turn of the thread's loop: sleeps until `release_ns`, runs the cycle, and skips (and
+  /// counts as missed) the releases an overrun went past. Returns the next release.
+  std::int64_t tick(std::int64_t release_ns);
 
   /// From the task thread (task bodies, cycle hook): the accounts of every task.
   const std::vector<TaskStats>& stats() const { return stats_; }
@@ -80,6 +72,7 @@ class PeriodicExecutive {
   void loop();
 
   const std::int64_t base_period_ns_;
+  const Timeline timeline_;
   std::vector<Task> tasks_;
   std::vector<TaskStats> stats_;
   CycleHook hook_;
@@ -92,5 +85,5 @@ class PeriodicExecutive {
   std::thread thread_;
 };
 
-}  // namespace component
+}  // namespace rt
 }  // namespace binloc

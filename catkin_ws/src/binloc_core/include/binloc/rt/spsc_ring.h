@@ -7,7 +7,7 @@
 #include <memory>
 
 namespace binloc {
-namespace component {
+namespace rt {
 
 template <class T>
 class SpscRing {
@@ -59,5 +59,5 @@ class SpscRing {
   alignas(64) std::atomic<std::size_t> tail_{0};
 };
 
-}  // namespace component
+}  // namespace rt
 }  // namespace binloc
