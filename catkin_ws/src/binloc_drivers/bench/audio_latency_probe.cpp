@@ -15,6 +15,7 @@
 #include <unistd.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
+#include "binloc/rt/percentiles.h"
 #include "binloc_drivers/audio/fake_audio_ring.h"
 
 #include <algorithm>
@@ -25,6 +26,8 @@
 #include <vector>
 
 namespace {
+
+using binloc::rt::percentile;
 
 std::mutex g_mutex;
 std::vector<double> g_latency_ms;
@@ -89,11 +92,6 @@ double cpuSeconds(int pid) {
     if (i == 14 || i == 15) ticks += std::stod(field);
   }
   return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
-}
-
-double percentile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<size_t>(q * v.size()))];
 }
 
 }  // namespace

@@ -15,6 +15,8 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <vector>
 
+#include "binloc/rt/percentiles.h"
+
 namespace binloc_drivers {
 
 class AudioLatencyProbeNodelet : public nodelet::Nodelet {
@@ -35,10 +37,9 @@ class AudioLatencyProbeNodelet : public nodelet::Nodelet {
     latency_ms_.push_back((now - last).toSec() * 1e3);
     if ((ros::WallTime::now() - start_).toSec() < duration_) return;
     done_ = true;
-    std::vector<double> v = latency_ms_;
-    std::sort(v.begin(), v.end());
     printf("capture -> nodelet in the same manager (zero copy, all %zu chunks): p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-           v.size(), v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 99 / 100)], v.back());
+           latency_ms_.size(), binloc::rt::percentile(latency_ms_, 0.5), binloc::rt::percentile(latency_ms_, 0.99),
+           binloc::rt::percentile(latency_ms_, 1.0));
     fflush(stdout);
   }
 

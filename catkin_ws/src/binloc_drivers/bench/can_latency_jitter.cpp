@@ -1,22 +1,20 @@
 // binloc_can_bench: whole-run measurement of the CAN neck path in real time.
 //   binloc_can_bench [--seconds S] [--sync-ms P] [--rt PRIORITY]
-// A SimCanBus, a SimDrive thread (1 kHz, reacting to frames as they arrive) and a
-// NeckDriveMaster thread on absolute SYNC deadlines (clock_nanosleep), as in CanNeckNodelet.
+// A SimCanBus, a SimDrive stepped every millisecond and a NeckDriveMaster stepped at absolute
+// SYNC deadlines, each on its own periodic executive (binloc/rt), as in SimCanDriveNodelet and
+// CanNeckNodelet.
 // A commander thread sends a new velocity command at random instants; a sniffer node on the bus
 // time-stamps every frame. Reported, p50/p99/max:
 //   command-to-frame latency: from commandVelocity() to the RPDO2 carrying that value on the bus;
 //   SYNC period jitter: |interval between consecutive SYNC frames - period| as the sniffer sees it
 //     (this includes the bus server's and the sniffer's own scheduling);
-//   wake-up lateness of the master thread past its absolute deadline (the loop's own jitter).
+//   wake-up lateness of the master thread past its absolute deadline (the executive's jitter).
 // With --rt P every thread runs SCHED_FIFO (master P, drive P-1, bus server and sniffer P-2,
 // which they inherit from the main thread).
 #include <binloc_drivers/can/canopen_frames.h>
 #include <binloc_drivers/can/neck_drive_master.h>
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <binloc_drivers/can/sim_drive.h>
-#include <poll.h>
-#include <pthread.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -31,36 +29,27 @@
 #include <thread>
 #include <vector>
 
+#include "binloc/rt/angles.h"
+#include "binloc/rt/clock.h"
+#include "binloc/rt/percentiles.h"
+#include "binloc/rt/periodic_executive.h"
+
 using namespace binloc_drivers;
+using binloc::rt::percentile;
 
 namespace {
 
-double now() {
-  timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+double now() { return binloc::rt::monotonicNowS(); }
+
+binloc::rt::RealtimeOptions fifo(int priority) {
+  binloc::rt::RealtimeOptions options;
+  options.fifo_priority = priority;
+  options.lock_memory = false;
+  return options;
 }
 
-void sleepUntil(double t) {
-  timespec ts;
-  ts.tv_sec = static_cast<time_t>(t);
-  ts.tv_nsec = static_cast<long>((t - static_cast<double>(ts.tv_sec)) * 1e9);
-  clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr);
-}
-
-void realtime(int priority) {
-  if (priority <= 0) return;
-  sched_param sp{};
-  sp.sched_priority = priority;
-  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
-    std::fprintf(stderr, "binloc_can_bench: SCHED_FIFO refused, normal scheduling\n");
-  }
-}
-
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[static_cast<size_t>(std::min<double>(v.size() - 1, std::floor(p * (v.size() - 1) + 0.5)))];
+void warnIfRefused(const binloc::rt::RealtimeStatus& status) {
+  if (!status.warnings.empty()) std::fprintf(stderr, "binloc_can_bench: %s\n", status.warnings.c_str());
 }
 
 }  // namespace
@@ -78,7 +67,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  realtime(rt > 2 ? rt - 2 : 0);  // inherited by the bus server thread
+  warnIfRefused(binloc::rt::applyRealtime(fifo(rt > 2 ? rt - 2 : 0)));  // inherited by the bus server thread
   const std::string path = "/tmp/binloc_can_bench_" + std::to_string(::getpid()) + ".sock";
   can::SimCanBus bus(path);
   bus.start();
@@ -96,30 +85,20 @@ int main(int argc, char** argv) {
 
   std::atomic<bool> running{true};
   std::unique_ptr<can::CanBus> sniffer = can::CanBus::open(dc.bus_url);
-  std::thread drive_thread([&] {
-    realtime(rt > 0 ? rt - 1 : 0);
-    canopen::SimDrive drive(dc);
-    while (running) {
-      pollfd p{drive.fd(), POLLIN, 0};
-      ::poll(&p, 1, 1);
-      drive.step(now());
-    }
-  });
+  canopen::SimDrive drive(dc);
+  binloc::rt::PeriodicExecutive drive_loop(1000000);
+  drive_loop.addTask("drive", 1, [&drive](std::int64_t) { drive.step(now()); });
+  drive_loop.start(fifo(rt > 0 ? rt - 1 : 0), warnIfRefused);
   canopen::NeckDriveMaster master(mc);
-  std::vector<double> late;  // written by the master thread only, read after it is joined
+  std::vector<double> late;  // written by the SYNC thread only, read after it is stopped
   late.reserve(static_cast<size_t>(seconds / mc.sync_period_s) + 1000);
   std::atomic<bool> measuring{false};
-  std::thread master_thread([&] {
-    realtime(rt);
-    double next = now();
-    while (running) {
-      next += mc.sync_period_s;
-      sleepUntil(next);
-      const double t = now();
-      if (measuring && late.size() < late.capacity()) late.push_back(t - next);
-      master.step(t);
-    }
+  binloc::rt::PeriodicExecutive sync_loop(std::llround(mc.sync_period_s * 1e9));
+  sync_loop.addTask("SYNC", 1, [&master](std::int64_t) { master.step(now()); });
+  sync_loop.setCycleHook([&](std::int64_t) {
+    if (measuring && late.size() < late.capacity()) late.push_back(sync_loop.stats()[0].jitter_last_ns * 1e-9);
   });
+  sync_loop.start(fifo(rt), warnIfRefused);
 
   // Wait for operation enabled.
   master.enable();
@@ -131,9 +110,8 @@ int main(int argc, char** argv) {
   }
   if (master.status().drive_state != canopen::cia402::State::kOperationEnabled) {
     std::fprintf(stderr, "binloc_can_bench: drive not enabled: %s\n", master.status().fault_text.c_str());
-    running = false;
-    master_thread.join();
-    drive_thread.join();
+    sync_loop.stop();
+    drive_loop.stop();
     return 1;
   }
 
@@ -142,7 +120,7 @@ int main(int argc, char** argv) {
   std::thread commander([&] {
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> gap(0.003, 0.027), speed(-2.0, 2.0);
-    const double cpr = mc.counts_per_revolution / 6.283185307179586;
+    const double cpr = mc.counts_per_revolution / binloc::kTwoPi;
     while (running) {
       std::this_thread::sleep_for(std::chrono::duration<double>(gap(rng)));
       const double v = std::round(speed(rng) * 1000.0) / 1000.0;
@@ -181,8 +159,8 @@ int main(int argc, char** argv) {
   const canopen::NeckDriveStatus final_status = master.status();  // a fault would void the figures
   running = false;
   commander.join();
-  master_thread.join();
-  drive_thread.join();
+  sync_loop.stop();
+  drive_loop.stop();
   bus.stop();
   std::printf("{\"seconds\": %.1f, \"sync_ms\": %.1f, \"rt_priority\": %d, \"commands\": %zu, \"matched\": %zu, "
               "\"latency_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "

@@ -1,16 +1,16 @@
 #include "binloc_drivers/audio/alsa_capture.h"
 
-#include <time.h>
-
 #include <cerrno>
 #include <string>
 
+#include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/capture_clock.h"
-#include "binloc_drivers/audio/fake_audio_ring.h"
 
 namespace binloc_drivers {
 namespace audio {
 namespace {
+
+using binloc::rt::monotonicNowNs;
 
 snd_pcm_format_t alsaFormat(SampleFormat format) {
   switch (format) {
@@ -31,11 +31,6 @@ int stateError(snd_pcm_t* pcm) {
     case SND_PCM_STATE_DISCONNECTED: return -ENODEV;
     default: return 0;
   }
-}
-
-void sleepMs(int ms) {
-  const timespec ts{0, ms * 1000000L};
-  nanosleep(&ts, nullptr);
 }
 
 }  // namespace
@@ -243,7 +238,7 @@ AlsaCapture::ReadStatus AlsaCapture::read(float* out, ChunkInfo* info, const std
       got = 0;
       const int err = snd_pcm_resume(pcm_);
       if (err == -EAGAIN || (err == 0 && snd_pcm_state(pcm_) == SND_PCM_STATE_SUSPENDED)) {
-        sleepMs(10);  // still suspended: try again
+        binloc::rt::sleepForNs(10000000);  // still suspended: try again
         continue;
       }
       // Back (or unable to resume): restart the stream, so that frames buffered before the

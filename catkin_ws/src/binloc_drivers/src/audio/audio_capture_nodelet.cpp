@@ -22,22 +22,22 @@
 #include <binloc_msgs/BinauralAudio.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <nodelet/nodelet.h>
-#include <pthread.h>
 #include <ros/ros.h>
 
 #include <algorithm>
 #include <boost/make_shared.hpp>
 #include <cmath>
 #include <condition_variable>
-#include <cstring>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
 #include <thread>
 #include <vector>
 
+#include "binloc/rt/clock.h"
+#include "binloc/rt/percentiles.h"
+#include "binloc/rt/realtime.h"
 #include "binloc_drivers/audio/alsa_capture.h"
 #include "binloc_drivers/audio/capture_clock.h"
-#include "binloc_drivers/audio/fake_audio_ring.h"
 
 namespace binloc_drivers {
 
@@ -119,19 +119,15 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
     }
     pub_ = getNodeHandle().advertise<binloc_msgs::BinauralAudio>("audio", 20);
     thread_ = std::thread(&AudioCaptureNodelet::run, this);
-    if (realtime_priority_ > 0) {
-      sched_param sp{};
-      sp.sched_priority = realtime_priority_;
-      const int err = pthread_setschedparam(thread_.native_handle(), SCHED_FIFO, &sp);
-      if (err != 0) {
-        NODELET_WARN("AudioCaptureNodelet: cannot run the capture thread at SCHED_FIFO %d (%s); "
-                     "capturing at normal priority", realtime_priority_, strerror(err));
-      }
-    }
   }
 
-  // The capture thread: open (with back-off), read, stamp, publish.
+  // The capture thread: real-time set-up, then open (with back-off), read, stamp, publish.
   void run() {
+    binloc::rt::RealtimeOptions rt;
+    rt.fifo_priority = realtime_priority_;
+    rt.lock_memory = false;  // process-wide: the component's lock_memory decides it for the manager
+    const binloc::rt::RealtimeStatus granted = binloc::rt::applyRealtime(rt);
+    if (!granted.warnings.empty()) NODELET_WARN("AudioCaptureNodelet: capture thread: %s", granted.warnings.c_str());
     const CaptureConfig& c = capture_->config();
     const size_t samples = static_cast<size_t>(c.chunk_frames) * capture_->outputChannels();
     double backoff = backoff_min_;
@@ -166,9 +162,9 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
         continue;
       }
       // The capture time in ROS time, from one reading of both clocks.
-      const int64_t mono_before = audio::monotonicNowNs();
+      const int64_t mono_before = binloc::rt::monotonicNowNs();
       const ros::Time ros_now = ros::Time::now();
-      const int64_t mono_now = (mono_before + audio::monotonicNowNs()) / 2;
+      const int64_t mono_now = (mono_before + binloc::rt::monotonicNowNs()) / 2;
       if (ros_now.isZero()) {  // simulated time before the first /clock: no stamp to give
         NODELET_WARN_THROTTLE(5.0, "AudioCaptureNodelet: ROS time is not running yet (use_sim_time without "
                                    "/clock?); dropping audio");
@@ -185,7 +181,7 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
       pub_.publish(msg);  // never modified after this line
       // Capture-to-publish latency: from the capture of the chunk's last frame to now.
       const int64_t last_frame_ns = info.first_sample_ns + std::llround((c.chunk_frames - 1) * 1e9 / c.rate);
-      recordChunk((audio::monotonicNowNs() - last_frame_ns) * 1e-6, info.discontinuities);
+      recordChunk((binloc::rt::monotonicNowNs() - last_frame_ns) * 1e-6, info.discontinuities);
     }
   }
 
@@ -230,11 +226,7 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
     if (discontinuities != device_.overruns + device_.suspends + device_.reopens) snapshotDevice();
     std::lock_guard<std::mutex> lock(stats_mutex_);
     ++chunks_;
-    if (latencies_ms_.size() < kLatencyWindow) {
-      latencies_ms_.push_back(latency_ms);
-    } else {
-      latencies_ms_[chunks_ % kLatencyWindow] = latency_ms;
-    }
+    latencies_ms_.add(latency_ms);
     logged_error_.clear();
   }
 
@@ -267,18 +259,14 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
     stat.add("reopens", device_.reopens);
     stat.add("last fault", device_.last_fault);
     stat.add("last error", last_error_);
-    if (!latencies_ms_.empty()) {
-      std::vector<double> sorted = latencies_ms_;
-      std::sort(sorted.begin(), sorted.end());
-      stat.add("capture-to-publish latency p50 (ms)", sorted[sorted.size() / 2]);
-      stat.add("capture-to-publish latency p99 (ms)", sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
+    if (latencies_ms_.count() > 0) {
+      stat.add("capture-to-publish latency p50 (ms)", latencies_ms_.percentile(0.5));
+      stat.add("capture-to-publish latency p99 (ms)", latencies_ms_.percentile(0.99));
     }
     last_diag_ = now;
     last_chunks_ = chunks_;
     last_faults_ = faults;
   }
-
-  static constexpr size_t kLatencyWindow = 1000;
 
   std::unique_ptr<AlsaCapture> capture_;
   std::unique_ptr<diagnostic_updater::Updater> updater_;
@@ -299,7 +287,7 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
   uint64_t chunks_ = 0, last_chunks_ = 0;
   uint32_t last_faults_ = 0;
   ros::WallTime last_diag_;
-  std::vector<double> latencies_ms_;
+  binloc::rt::RollingPercentiles latencies_ms_{1000};  // the last 10 s of 10 ms chunks
   struct {
     unsigned period_frames = 0, buffer_frames = 0;
     uint32_t overruns = 0, suspends = 0, reopens = 0;

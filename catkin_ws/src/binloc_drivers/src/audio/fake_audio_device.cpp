@@ -10,8 +10,12 @@
 #include <cstring>
 #include <new>
 
+#include "binloc/rt/clock.h"
+
 namespace binloc_drivers {
 namespace audio {
+
+using binloc::rt::monotonicNowNs;
 
 FakeAudioDevice::FakeAudioDevice(const FakeAudioConfig& config) : config_(config) {
   if (config.shm_name.size() < 2 || config.shm_name[0] != '/' ||

@@ -3,8 +3,6 @@
 //     real time, optionally injecting a stall (-> overrun), a gap (stop feeding), a suspend.
 //   --check-raw FILE: checks that a raw capture (arecord -t raw) is the pattern, contiguous.
 // Arguments of the form __name:=... (added by roslaunch) are ignored, so it runs as a ROS node.
-#include <time.h>
-
 #include <atomic>
 #include <csignal>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/fake_audio_device.h"
 #include "binloc_drivers/audio/test_pattern.h"
 
@@ -36,13 +35,6 @@ struct Event {
   double at = -1.0, duration = 0.0;
   bool done = false;
 };
-
-void sleepMs(double ms) {
-  timespec ts{};
-  ts.tv_sec = static_cast<time_t>(ms / 1000);
-  ts.tv_nsec = static_cast<long>((ms - ts.tv_sec * 1000.0) * 1e6);
-  nanosleep(&ts, nullptr);
-}
 
 int checkRaw(const std::string& path, SampleFormat format, uint32_t channels) {
   std::ifstream in(path, std::ios::binary);
@@ -170,7 +162,7 @@ int main(int argc, char** argv) {
           device.write(buffer.data(), n);
         }
       }
-      sleepMs(lead_s * 250.0);  // four refills per lead: the ring never runs dry
+      binloc::rt::sleepForNs(static_cast<int64_t>(lead_s * 250e6));  // four refills per lead: the ring never runs dry
     }
     printf("fake audio device %s: %llu frames delivered, %llu underrun, %llu missed by the producer\n",
            config.shm_name.c_str(), static_cast<unsigned long long>(device.deliveredFrames()),

@@ -25,7 +25,6 @@
 #include <nodelet/nodelet.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
-#include <time.h>
 
 #include <Eigen/Core>
 #include <atomic>
@@ -39,6 +38,7 @@
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/render/binaural_renderer.h"
 #include "binloc/render/signal_source.h"
+#include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/capture_clock.h"
 #include "binloc_drivers/audio/fake_audio_device.h"
 
@@ -166,8 +166,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
       device_.reset();
     }
     NODELET_WARN("FakeAudioNodelet: card %s unplugged for %.2f s", config_.shm_name.c_str(), unplug_s_);
-    const timespec away{static_cast<time_t>(unplug_s_), static_cast<long>(std::fmod(unplug_s_, 1.0) * 1e9)};
-    clock_nanosleep(CLOCK_MONOTONIC, 0, &away, nullptr);
+    binloc::rt::sleepForNs(static_cast<int64_t>(unplug_s_ * 1e9));
     try {
       auto card = std::make_unique<FakeAudioDevice>(config_);
       std::lock_guard<std::mutex> lock(device_mutex_);
@@ -191,7 +190,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
   void run() {
     const auto lead = static_cast<size_t>(lead_ms_ * 1e-3 * device_->config().rate);
     const double rate = device_->config().rate;
-    const timespec period{0, static_cast<long>(lead_ms_ * 1e6 / 4)};  // four refills per lead
+    const auto period_ns = static_cast<int64_t>(lead_ms_ * 1e6 / 4);  // four refills per lead
     while (!stop_) {
       if (unplug_requested_) unplugAndReplug();
       if (!device_) return;  // a card that could not be plugged back (logged)
@@ -199,7 +198,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
       if (n > 0) {
         // Capture times of the block's first and last frames, in ROS time.
         const uint64_t first = device_->writtenFrames();
-        const int64_t mono_now = audio::monotonicNowNs();
+        const int64_t mono_now = binloc::rt::monotonicNowNs();
         const double ros_now = ros::Time::now().toSec();
         auto rosTime = [&](uint64_t m) {
           const int64_t t = device_->epochNs() + static_cast<int64_t>(m * 1e9 / rate);
@@ -209,7 +208,7 @@ class FakeAudioNodelet : public nodelet::Nodelet {
         clipped_ += audio::convertFromFloat(device_->config().format, rendered_.data(), 2 * n, converted_.data());
         device_->write(converted_.data(), n);
       }
-      clock_nanosleep(CLOCK_MONOTONIC, 0, &period, nullptr);
+      binloc::rt::sleepForNs(period_ns);
     }
   }
 

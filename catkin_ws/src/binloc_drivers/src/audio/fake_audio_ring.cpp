@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <sys/mman.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -12,12 +11,6 @@
 
 namespace binloc_drivers {
 namespace audio {
-
-int64_t monotonicNowNs() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
-}
 
 uint64_t framesAt(int64_t epoch_ns, uint32_t rate, int64_t t_ns) {
   if (t_ns <= epoch_ns) return 0;

@@ -14,7 +14,6 @@
 #include <alsa/asoundlib.h>
 #include <alsa/pcm_external.h>
 #include <sys/timerfd.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -23,6 +22,7 @@
 #include <cstring>
 #include <string>
 
+#include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/fake_audio_ring.h"
 
 namespace {
@@ -31,7 +31,7 @@ using binloc_drivers::audio::FakeAudioHeader;
 using binloc_drivers::audio::FakeAudioRingReader;
 using binloc_drivers::audio::SampleFormat;
 using binloc_drivers::audio::framesAt;
-using binloc_drivers::audio::monotonicNowNs;
+using binloc::rt::monotonicNowNs;
 
 struct FakePcm {
   snd_pcm_ioplug_t io{};
@@ -73,8 +73,7 @@ void armTimerFor(FakePcm& p, uint64_t frames) {
   // During a stall the clock stands still: look again a period later.
   if (t <= now) t = now + static_cast<int64_t>(p.io.period_size * 1000000000ull / h.rate);
   itimerspec spec{};
-  spec.it_value.tv_sec = t / 1000000000;
-  spec.it_value.tv_nsec = t % 1000000000;
+  spec.it_value = binloc::rt::toTimespec(t);
   timerfd_settime(p.timer_fd, TFD_TIMER_ABSTIME, &spec, nullptr);
 }
 
@@ -178,8 +177,7 @@ int fakeResume(snd_pcm_ioplug_t* io) {
   const int64_t remaining = h.suspend_end_ns.load(std::memory_order_acquire) - monotonicNowNs();
   if (remaining > 0) {
     const int64_t wait = std::min<int64_t>(remaining, 100000000);
-    const timespec ts{static_cast<time_t>(wait / 1000000000), static_cast<long>(wait % 1000000000)};
-    nanosleep(&ts, nullptr);
+    binloc::rt::sleepForNs(wait);
     if (wait < remaining) return -EAGAIN;  // still down: the stream stays SUSPENDED
   }
   p.ring_base = framesAt(h.epoch_ns, h.rate, cardTimeNs(h, monotonicNowNs())) - p.hw_frames;

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/fake_audio_device.h"
 #include "binloc_drivers/audio/fake_audio_ring.h"
 #include "binloc_drivers/audio/test_pattern.h"
@@ -68,7 +69,7 @@ class Recorder {
  public:
   explicit Recorder(ros::NodeHandle& nh) : sub_(nh.subscribe(g_topic, 1000, &Recorder::onAudio, this)) {}
   void onAudio(const binloc_msgs::BinauralAudioConstPtr& msg) {
-    const int64_t mono = monotonicNowNs();
+    const int64_t mono = binloc::rt::monotonicNowNs();
     const ros::Time now = ros::Time::now();
     std::lock_guard<std::mutex> lock(mutex_);
     if (!msgs_.empty() && msgs_.back()->xrun_count != msg->xrun_count) {

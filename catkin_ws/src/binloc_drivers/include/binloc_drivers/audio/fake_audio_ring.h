@@ -58,8 +58,6 @@ static_assert(sizeof(FakeAudioHeader) <= kFakeAudioDataOffset, "header must fit 
 static_assert(std::atomic<uint64_t>::is_always_lock_free && std::atomic<int64_t>::is_always_lock_free,
               "cross-process atomics must be lock free");
 
-// CLOCK_MONOTONIC in nanoseconds.
-int64_t monotonicNowNs();
 // Number of device frames whose capture time is <= t_ns (0 before the epoch).
 uint64_t framesAt(int64_t epoch_ns, uint32_t rate, int64_t t_ns);
 // Bytes of the whole segment for a ring of this many frames.

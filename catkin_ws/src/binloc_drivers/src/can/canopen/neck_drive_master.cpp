@@ -3,13 +3,15 @@
 #include <cmath>
 #include <cstdio>
 
+#include "binloc/rt/angles.h"
+
 namespace binloc_drivers {
 namespace canopen {
 
 using cia402::State;
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
+using binloc::kTwoPi;
 
 std::string hex(uint32_t v, int digits) {
   char b[16];

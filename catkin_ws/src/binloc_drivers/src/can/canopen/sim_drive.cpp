@@ -3,13 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "binloc/rt/angles.h"
+
 namespace binloc_drivers {
 namespace canopen {
 
 using cia402::State;
 
 namespace {
-constexpr double kTwoPi = 6.283185307179586;
+using binloc::kTwoPi;
 constexpr uint8_t kErrGeneric = 0x01, kErrCurrent = 0x02, kErrCommunication = 0x10,
                   kErrProfile = 0x20;
 

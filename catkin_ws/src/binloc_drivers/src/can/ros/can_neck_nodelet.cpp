@@ -16,27 +16,29 @@
 //   realtime_priority (0 = normal
 //   scheduling; >0 = SCHED_FIFO, warns and continues if refused), service_timeout (3 s),
 //   joint_name, parent_frame, child_frame.
-// The master runs on its own thread, woken at absolute SYNC deadlines (clock_nanosleep); ROS
+// The master runs on the real-time toolkit's periodic executive (binloc/rt), woken at absolute
+// SYNC deadlines, with the component's deadline-miss and jitter accounts (on /diagnostics); ROS
 // publishing runs on a ROS timer from status snapshots, never in the SYNC loop.
 #include <binloc_drivers/can/neck_drive_master.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nodelet/nodelet.h>
-#include <pthread.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
-#include <time.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstring>
+#include <cstdio>
 #include <functional>
 #include <memory>
 #include <pluginlib/class_list_macros.hpp>
-#include <thread>
+
+#include "binloc/rt/clock.h"
+#include "binloc/rt/latest_value.h"
+#include "binloc/rt/periodic_executive.h"
 
 namespace binloc_drivers {
 
@@ -44,20 +46,12 @@ using canopen::MasterPhase;
 using canopen::NeckDriveMaster;
 using canopen::NeckDriveStatus;
 namespace cia402 = canopen::cia402;
-
-namespace {
-double monotonicNow() {
-  timespec t;
-  clock_gettime(CLOCK_MONOTONIC, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-}  // namespace
+using binloc::rt::monotonicNowS;
 
 class CanNeckNodelet : public nodelet::Nodelet {
  public:
   ~CanNeckNodelet() override {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
+    if (sync_) sync_->stop();  // before the master it steps goes
   }
 
  private:
@@ -126,40 +120,33 @@ class CanNeckNodelet : public nodelet::Nodelet {
     disable_srv_ = pnh.advertiseService("disable", &CanNeckNodelet::onDisable, this);
     recover_srv_ = pnh.advertiseService("recover", &CanNeckNodelet::onRecover, this);
     publish_timer_ = nh.createWallTimer(ros::WallDuration(c.sync_period_s), &CanNeckNodelet::onPublish, this);
-    running_ = true;
-    thread_ = std::thread(&CanNeckNodelet::syncLoop, this, c.sync_period_s);
+    startSync(c.sync_period_s);
     NODELET_INFO("CanNeckNodelet: drive node %d on %s, SYNC every %.1f ms; starts disabled (call ~enable)",
                  node_id, c.bus_url.c_str(), c.sync_period_s * 1e3);
   }
 
   void refuse(const std::string& why) { NODELET_FATAL("CanNeckNodelet: %s; not starting", why.c_str()); }
 
-  void syncLoop(double period) {
-    if (rt_priority_ > 0) {
-      sched_param sp{};
-      sp.sched_priority = rt_priority_;
-      const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
-      if (err != 0) {
-        NODELET_WARN("CanNeckNodelet: SCHED_FIFO %d refused (%s); running with normal scheduling",
-                     rt_priority_, std::strerror(err));
-      }
-    }
-    const auto period_ns = static_cast<long>(std::lround(period * 1e9));
-    timespec next;
-    clock_gettime(CLOCK_MONOTONIC, &next);
-    while (running_) {
-      next.tv_nsec += period_ns;
-      while (next.tv_nsec >= 1000000000L) {
-        next.tv_nsec -= 1000000000L;
-        ++next.tv_sec;
-      }
-      clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-      master_->step(monotonicNow());
-    }
+  // The SYNC loop: one task per SYNC period; after each run its accounts are handed to the
+  // diagnostics (a lock-free latest value: the loop never waits for ROS).
+  void startSync(double period) {
+    sync_.reset(new binloc::rt::PeriodicExecutive(std::llround(period * 1e9)));
+    sync_->addTask("SYNC", 1, [this](std::int64_t) { master_->step(monotonicNowS()); });
+    sync_->setCycleHook([this](std::int64_t) {
+      sync_stats_.back() = sync_->stats()[0];
+      sync_stats_.publish();
+    });
+    binloc::rt::RealtimeOptions rt;
+    rt.fifo_priority = rt_priority_;
+    rt.lock_memory = false;  // process-wide: the component's lock_memory decides it for the manager
+    sync_->start(rt, [this](const binloc::rt::RealtimeStatus& status) {
+      sync_fifo_ = status.fifo;
+      if (!status.warnings.empty()) NODELET_WARN("CanNeckNodelet: SYNC thread: %s", status.warnings.c_str());
+    });
   }
 
   void onCommand(const binloc_msgs::NeckCommand::ConstPtr& msg) {
-    const double now = monotonicNow();
+    const double now = monotonicNowS();
     if (msg->mode == binloc_msgs::NeckCommand::POSITION) {
       if (!std::isfinite(msg->position)) return warnBadCommand("position is not finite");
       master_->commandPosition(msg->position, now);
@@ -188,7 +175,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
     if (s.sample_time >= 0.0 && s.sample_time != last_sample_) {
       last_sample_ = s.sample_time;
       // Stamp with the time the TPDO arrived, not the time of this timer.
-      const ros::Time stamp = ros::Time::now() - ros::Duration(std::max(0.0, monotonicNow() - s.sample_time));
+      const ros::Time stamp = ros::Time::now() - ros::Duration(std::max(0.0, monotonicNowS() - s.sample_time));
       sensor_msgs::JointState js;
       js.header.stamp = stamp;
       js.name.push_back(joint_name_);
@@ -249,6 +236,14 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("last EMCY", s.last_emcy);
     d.add("device name", s.device_name);
     d.add("last event", s.note);
+    sync_stats_.fetch();
+    const binloc::rt::TaskStats& sync = sync_stats_.front();
+    d.add("SYNC loop runs", sync.cycles);
+    d.add("SYNC loop deadline misses", sync.deadline_misses);
+    d.add("SYNC loop jitter last (ms)", sync.jitter_last_ns * 1e-6);
+    d.add("SYNC loop jitter max (ms)", sync.jitter_max_ns * 1e-6);
+    d.add("SYNC loop compute max (ms)", sync.compute_max_ns * 1e-6);
+    d.add("SYNC loop SCHED_FIFO", sync_fifo_.load());
   }
 
   // Waits (in the service thread, never in the SYNC loop) until `reached` or the time-out.
@@ -295,8 +290,9 @@ class CanNeckNodelet : public nodelet::Nodelet {
   }
 
   std::unique_ptr<NeckDriveMaster> master_;
-  std::thread thread_;
-  std::atomic<bool> running_{false};
+  std::unique_ptr<binloc::rt::PeriodicExecutive> sync_;
+  binloc::rt::LatestValue<binloc::rt::TaskStats> sync_stats_;  // SYNC thread -> diagnostics
+  std::atomic<bool> sync_fifo_{false};
   int rt_priority_ = 0;
   double service_timeout_ = 3.0, last_sample_ = -1.0;
   std::string joint_name_, parent_frame_, child_frame_, last_fault_, last_note_;

@@ -8,21 +8,22 @@
 //   counts_per_revolution (409600), stop_min / stop_max (-3 / 3 rad, mechanical end stops),
 //   truth_topic, truth_rate (100 Hz), joint_name, realtime_priority (0; > 0: SCHED_FIFO for the
 //   drive's thread, so that a loaded machine does not delay its heartbeat and PDOs).
+// The drive runs every millisecond on the real-time toolkit's periodic executive (binloc/rt): it
+// answers a SYNC within 1 ms, well inside the master's cycle, and integrates the motor at 1 kHz.
 #include <binloc_drivers/can/sim_drive.h>
 #include <nodelet/nodelet.h>
-#include <poll.h>
-#include <pthread.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/Trigger.h>
-#include <time.h>
 
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <pluginlib/class_list_macros.hpp>
-#include <thread>
 #include <vector>
+
+#include "binloc/rt/clock.h"
+#include "binloc/rt/periodic_executive.h"
 
 namespace binloc_drivers {
 
@@ -31,8 +32,7 @@ using canopen::SimDrive;
 class SimCanDriveNodelet : public nodelet::Nodelet {
  public:
   ~SimCanDriveNodelet() override {
-    running_ = false;
-    if (thread_.joinable()) thread_.join();
+    if (loop_) loop_->stop();  // before the drive it steps goes
   }
 
  private:
@@ -77,39 +77,32 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
     fault_service("inject_over_current", SimDrive::Fault::kOverCurrent);
     fault_service("stop_heartbeat", SimDrive::Fault::kHeartbeatStop);
     truth_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(1.0 / rate), &SimCanDriveNodelet::publishTruth, this);
-    running_ = true;
-    thread_ = std::thread(&SimCanDriveNodelet::loop, this);
+    startLoop();
     NODELET_INFO("SimCanDriveNodelet: node %d on %s, truth on %s", node_id, c.bus_url.c_str(), topic.c_str());
   }
 
-  static double now() {
-    timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  void startLoop() {
+    loop_.reset(new binloc::rt::PeriodicExecutive(1000000));
+    loop_->addTask("drive", 1, [this](std::int64_t) { stepDrive(); });
+    binloc::rt::RealtimeOptions rt;
+    rt.fifo_priority = rt_priority_;
+    rt.lock_memory = false;  // process-wide: not the simulated drive's choice
+    loop_->start(rt, [this](const binloc::rt::RealtimeStatus& status) {
+      if (!status.warnings.empty()) NODELET_WARN("SimCanDriveNodelet: drive thread: %s", status.warnings.c_str());
+    });
   }
 
-  void loop() {
-    if (rt_priority_ > 0) {
-      sched_param sp{};
-      sp.sched_priority = rt_priority_;
-      if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp) != 0) {
-        NODELET_WARN("SimCanDriveNodelet: SCHED_FIFO %d refused; normal scheduling", rt_priority_);
-      }
+  void stepDrive() {
+    std::vector<SimDrive::Fault> faults;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      faults.swap(pending_);
     }
-    while (running_) {
-      pollfd p{drive_->fd(), POLLIN, 0};
-      ::poll(&p, 1, 1);  // answer SYNC as it arrives; integrate at least every millisecond
-      std::vector<SimDrive::Fault> faults;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        faults.swap(pending_);
-      }
-      const double t = now();
-      for (SimDrive::Fault f : faults) drive_->inject(f, t);
-      drive_->step(t);
-      angle_ = drive_->trueAngle();
-      rate_ = drive_->trueVelocity();
-    }
+    const double t = binloc::rt::monotonicNowS();
+    for (SimDrive::Fault f : faults) drive_->inject(f, t);
+    drive_->step(t);
+    angle_ = drive_->trueAngle();
+    rate_ = drive_->trueVelocity();
   }
 
   void publishTruth(const ros::WallTimerEvent&) {
@@ -122,8 +115,7 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
   }
 
   std::unique_ptr<SimDrive> drive_;
-  std::thread thread_;
-  std::atomic<bool> running_{false};
+  std::unique_ptr<binloc::rt::PeriodicExecutive> loop_;
   std::atomic<double> angle_{0.0}, rate_{0.0};
   std::mutex mutex_;
   std::vector<SimDrive::Fault> pending_;

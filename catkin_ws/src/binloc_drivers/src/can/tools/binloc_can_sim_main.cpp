@@ -8,13 +8,13 @@
 #include <poll.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "binloc/rt/clock.h"
 #include "stdin_lines.h"
 
 namespace {
@@ -28,9 +28,7 @@ int usage(const std::string& why) {
   return 2;
 }
 
-double now() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+using binloc::rt::monotonicNowS;
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -68,18 +66,18 @@ int main(int argc, char** argv) {
     input.poll(0, &lines);
     for (const std::string& line : lines) {
       if (line == "following-error") {
-        drive.inject(SimDrive::Fault::kFollowingError, now());
+        drive.inject(SimDrive::Fault::kFollowingError, monotonicNowS());
       } else if (line == "over-current") {
-        drive.inject(SimDrive::Fault::kOverCurrent, now());
+        drive.inject(SimDrive::Fault::kOverCurrent, monotonicNowS());
       } else if (line == "heartbeat-stop") {
-        drive.inject(SimDrive::Fault::kHeartbeatStop, now());
+        drive.inject(SimDrive::Fault::kHeartbeatStop, monotonicNowS());
       } else if (!line.empty()) {
         std::fprintf(stderr, "binloc_can_sim: unknown fault '%s' (following-error, over-current, heartbeat-stop)\n",
                      line.c_str());
       }
     }
     lines.clear();
-    drive.step(now());
+    drive.step(monotonicNowS());
   }
   return 0;
 }
