@@ -248,9 +248,9 @@ class CanNeckNodelet : public nodelet::Nodelet {
 
   // Waits (in the service thread, never in the SYNC loop) until `reached` or the time-out.
   bool awaitState(const std::function<bool(const NeckDriveStatus&)>& reached, std::string* message) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(service_timeout_);
+    const double end = monotonicNowS() + service_timeout_;  // a wall-clock step neither cuts nor stretches it
     NeckDriveStatus s;
-    while (ros::WallTime::now() < end) {
+    while (monotonicNowS() < end) {
       s = master_->status();
       if (reached(s)) {
         *message = std::string("drive ") + cia402::stateName(s.drive_state);
