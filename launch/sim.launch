@@ -35,7 +35,7 @@
   <arg name="duty" default="1.0" doc="1: continuous; below 1 the source is on for that fraction of period_s"/>
   <arg name="period_s" default="2.0"/>
   <arg name="seed" default="1" doc="seeds the source signal, the ear noise and the odometry drift"/>
-  <arg name="odom_noise" default="0.02" doc="relative std of the odometry increments"/>
+  <arg name="odom_noise" default="0.0158" doc="odometry drift: std per sqrt(m) travelled (m) and per sqrt(rad) turned (rad)"/>
   <arg name="neck_z" default="1.2" doc="m, height of the head above the base (for rviz only)"/>
   <arg name="realtime_priority" default="20" doc="SCHED_FIFO priority of the audio capture and CAN master
        threads and of the simulated hardware (0: normal scheduling; refused without the privilege: warns, goes on)"/>
@@ -107,8 +107,8 @@
       <param name="yaw" value="$(arg robot_yaw)"/>
       <param name="source_x" value="$(arg source_x)"/>
       <param name="source_y" value="$(arg source_y)"/>
-      <param name="odom_linear_noise" value="$(arg odom_noise)"/>
-      <param name="odom_angular_noise" value="$(arg odom_noise)"/>
+      <param name="odometry_translation_std" value="$(arg odom_noise)"/>
+      <param name="odometry_rotation_std" value="$(arg odom_noise)"/>
       <param name="seed" value="$(arg seed)"/>
     </node>
   </group>
