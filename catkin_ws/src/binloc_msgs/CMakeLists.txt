@@ -3,7 +3,7 @@ project(binloc_msgs)
 
 find_package(catkin REQUIRED COMPONENTS message_generation actionlib_msgs std_msgs geometry_msgs roscpp)
 
-add_message_files(FILES BinauralAudio.msg AzimuthLikelihood.msg Hypothesis.msg Posterior.msg NeckCommand.msg
+add_message_files(FILES BinauralAudio.msg AzimuthLikelihood.msg Hypothesis.msg Track.msg Posterior.msg NeckCommand.msg
   TaskState.msg ActivityState.msg ComponentState.msg)
 add_service_files(FILES SetStrategy.srv Reset.srv Stop.srv SetParam.srv)
 add_action_files(FILES Localize.action)

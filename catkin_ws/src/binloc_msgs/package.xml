@@ -15,6 +15,12 @@
   <exec_depend>actionlib_msgs</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
+  <!-- rosbag finds the migration rules of the packages that depend on it (rosbag check / fix) -->
+  <exec_depend>rosbag</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>roscpp</test_depend>
+
+  <export>
+    <rosbag migration_rule_file="migration_rules/Posterior_tracks.bmr"/>
+  </export>
 </package>

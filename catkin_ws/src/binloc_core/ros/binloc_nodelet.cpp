@@ -387,13 +387,16 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
   head_path_.push_back(port.head_in_odom);
   if (head_path_.size() > max_path_) head_path_.pop_front();
   markers_pub_.publish(markers(port, frames_, head_path_));
-  if (port.initialised) {
+  // The source point and frame follow the first track: the filter's only one until several
+  // sources are tracked (issue 16).
+  if (port.track_count > 0 && port.tracks[0].initialised) {
+    const TrackValue& track = port.tracks[0];
     geometry_msgs::PointStamped source;
     source.header = msg->header;
-    source.point.x = port.mean[0];
-    source.point.y = port.mean[1];
+    source.point.x = track.mean[0];
+    source.point.y = track.mean[1];
     source_pub_.publish(source);
-    const Eigen::Vector2d world = port.head_in_odom.transform(Eigen::Vector2d(port.mean[0], port.mean[1]));
+    const Eigen::Vector2d world = port.head_in_odom.transform(Eigen::Vector2d(track.mean[0], track.mean[1]));
     geometry_msgs::TransformStamped t;
     t.header.stamp = msg->header.stamp;
     t.header.frame_id = frames_.odom;
@@ -409,7 +412,7 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
   auto running = goals_.find(last_state_.activity_instance);
   if (running != goals_.end()) {
     binloc_msgs::LocalizeFeedback feedback;
-    feedback.entropy = msg->entropy;
+    feedback.entropy = goalEntropy(port);
     feedback.estimate = *msg;
     running->second.publishFeedback(feedback);
   }

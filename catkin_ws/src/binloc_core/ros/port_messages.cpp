@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 
 namespace binloc_core {
 
@@ -60,25 +61,56 @@ void toMsg(const LikelihoodPort& port, const std::string& head_frame, binloc_msg
   msg.noise_variance = port.noise_variance;
 }
 
-void toMsg(const PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior& msg) {
-  msg.header.seq = static_cast<uint32_t>(port.header.seq);
-  msg.header.stamp = rosTime(port.header.stamp);
-  msg.header.frame_id = head_frame;
-  msg.initialised = port.initialised;
-  msg.hypotheses.resize(port.count);
-  for (std::size_t i = 0; i < port.count; ++i) {
-    const HypothesisValue& h = port.hypotheses[i];
+namespace {
+// The fields binloc_msgs/Track and its LCM mirror binloc_lcm::track_t share by name; each
+// writes its hypotheses in its own layout.
+template <class TrackMsg>
+void copyTrackFields(const TrackValue& track, TrackMsg& msg) {
+  msg.id = static_cast<decltype(msg.id)>(track.id);
+  msg.initialised = track.initialised;
+  std::copy(track.mean, track.mean + 2, std::begin(msg.mean));
+  std::copy(track.cov, track.cov + 4, std::begin(msg.covariance));
+  msg.entropy = track.entropy;
+  msg.azimuth = track.azimuth;
+  msg.range = track.range;
+  msg.most_probable = static_cast<decltype(msg.most_probable)>(track.most_probable);
+  msg.front_back_resolved = track.front_back_resolved;
+}
+
+void toMsg(const TrackValue& track, binloc_msgs::Track& msg) {
+  copyTrackFields(track, msg);
+  msg.hypotheses.resize(track.count);
+  for (std::size_t i = 0; i < track.count; ++i) {
+    const HypothesisValue& h = track.hypotheses[i];
     msg.hypotheses[i].weight = h.weight;
     std::copy(h.mean, h.mean + 2, msg.hypotheses[i].mean.begin());
     std::copy(h.cov, h.cov + 4, msg.hypotheses[i].covariance.begin());
   }
-  std::copy(port.mean, port.mean + 2, msg.mean.begin());
-  std::copy(port.cov, port.cov + 4, msg.covariance.begin());
-  msg.entropy = port.entropy;
-  msg.azimuth = port.azimuth;
-  msg.range = port.range;
-  msg.most_probable = static_cast<uint32_t>(port.most_probable);
-  msg.front_back_resolved = port.front_back_resolved;
+}
+
+void toLcm(const TrackValue& track, binloc_lcm::track_t& msg) {
+  copyTrackFields(track, msg);
+  msg.hypothesis_count = static_cast<int32_t>(track.count);
+  msg.weight.resize(track.count);
+  msg.mean_x.resize(track.count);
+  msg.mean_y.resize(track.count);
+  msg.cov.resize(track.count);
+  for (std::size_t i = 0; i < track.count; ++i) {
+    const HypothesisValue& h = track.hypotheses[i];
+    msg.weight[i] = h.weight;
+    msg.mean_x[i] = h.mean[0];
+    msg.mean_y[i] = h.mean[1];
+    msg.cov[i].assign(h.cov, h.cov + 4);
+  }
+}
+}  // namespace
+
+void toMsg(const PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior& msg) {
+  msg.header.seq = static_cast<uint32_t>(port.header.seq);
+  msg.header.stamp = rosTime(port.header.stamp);
+  msg.header.frame_id = head_frame;
+  msg.tracks.resize(port.track_count);
+  for (std::size_t i = 0; i < port.track_count; ++i) toMsg(port.tracks[i], msg.tracks[i]);
 }
 
 void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
@@ -138,25 +170,9 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
 
 void toLcm(const PosteriorPort& port, binloc_lcm::posterior_t& msg) {
   msg.utime = static_cast<int64_t>(std::llround(port.header.stamp * 1e6));
-  msg.initialised = port.initialised;
-  msg.hypothesis_count = static_cast<int32_t>(port.count);
-  msg.weight.resize(port.count);
-  msg.mean_x.resize(port.count);
-  msg.mean_y.resize(port.count);
-  msg.cov.resize(port.count);
-  for (std::size_t i = 0; i < port.count; ++i) {
-    const HypothesisValue& h = port.hypotheses[i];
-    msg.weight[i] = h.weight;
-    msg.mean_x[i] = h.mean[0];
-    msg.mean_y[i] = h.mean[1];
-    msg.cov[i].assign(h.cov, h.cov + 4);
-  }
-  std::copy(port.mean, port.mean + 2, msg.mean);
-  std::copy(port.cov, port.cov + 4, msg.covariance);
-  msg.entropy = port.entropy;
-  msg.azimuth = port.azimuth;
-  msg.range = port.range;
-  msg.front_back_resolved = port.front_back_resolved;
+  msg.track_count = static_cast<int32_t>(port.track_count);
+  msg.tracks.resize(port.track_count);
+  for (std::size_t i = 0; i < port.track_count; ++i) toLcm(port.tracks[i], msg.tracks[i]);
 }
 
 void toLcm(const CommandPort& port, binloc_lcm::motion_command_t& msg) {
@@ -206,36 +222,38 @@ visualization_msgs::MarkerArray markers(const PosteriorPort& port, const Frames&
   }
   out.markers.push_back(ears);
 
-  double max_weight = 0.0;
-  for (std::size_t i = 0; i < port.count; ++i) max_weight = std::max(max_weight, port.hypotheses[i].weight);
-  for (std::size_t i = 0; i < port.count; ++i) {
-    const HypothesisValue& h = port.hypotheses[i];
-    const Ellipse e = probabilityEllipse(h.cov, 0.99);
-    Marker m = marker(frames.head, stamp, "hypotheses", static_cast<int>(i), Marker::CYLINDER);
-    m.pose.position.x = h.mean[0];
-    m.pose.position.y = h.mean[1];
-    m.pose.orientation = yawQuaternion(e.yaw);
-    m.scale.x = std::max(2.0 * e.a, 1e-3);
-    m.scale.y = std::max(2.0 * e.b, 1e-3);
-    m.scale.z = 0.01;
-    colour(m, 0.1f, 0.8f, 0.2f, static_cast<float>(0.1 + 0.8 * (max_weight > 0.0 ? h.weight / max_weight : 0.0)));
-    out.markers.push_back(m);
-  }
-
-  if (port.initialised) {
-    Marker est = marker(frames.head, stamp, "estimate", 0, Marker::SPHERE);
-    est.pose.position.x = port.mean[0];
-    est.pose.position.y = port.mean[1];
+  int hypothesis_id = 0;
+  for (std::size_t k = 0; k < port.track_count; ++k) {
+    const TrackValue& track = port.tracks[k];
+    double max_weight = 0.0;
+    for (std::size_t i = 0; i < track.count; ++i) max_weight = std::max(max_weight, track.hypotheses[i].weight);
+    for (std::size_t i = 0; i < track.count; ++i) {
+      const HypothesisValue& h = track.hypotheses[i];
+      const Ellipse e = probabilityEllipse(h.cov, 0.99);
+      Marker m = marker(frames.head, stamp, "hypotheses", hypothesis_id++, Marker::CYLINDER);
+      m.pose.position.x = h.mean[0];
+      m.pose.position.y = h.mean[1];
+      m.pose.orientation = yawQuaternion(e.yaw);
+      m.scale.x = std::max(2.0 * e.a, 1e-3);
+      m.scale.y = std::max(2.0 * e.b, 1e-3);
+      m.scale.z = 0.01;
+      colour(m, 0.1f, 0.8f, 0.2f, static_cast<float>(0.1 + 0.8 * (max_weight > 0.0 ? h.weight / max_weight : 0.0)));
+      out.markers.push_back(m);
+    }
+    if (!track.initialised) continue;
+    Marker est = marker(frames.head, stamp, "estimate", static_cast<int>(k), Marker::SPHERE);
+    est.pose.position.x = track.mean[0];
+    est.pose.position.y = track.mean[1];
     est.scale.x = est.scale.y = est.scale.z = 0.1;
     colour(est, 0.9f, 0.1f, 0.1f, 1.0f);
     out.markers.push_back(est);
-    Marker text = marker(frames.head, stamp, "entropy", 0, Marker::TEXT_VIEW_FACING);
-    text.pose.position.z = 0.4;
+    Marker text = marker(frames.head, stamp, "entropy", static_cast<int>(k), Marker::TEXT_VIEW_FACING);
+    text.pose.position.z = 0.4 + 0.15 * static_cast<double>(k);  // one line per track, stacked
     text.scale.z = 0.12;
     colour(text, 1.0f, 1.0f, 1.0f, 1.0f);
     char line[96];
-    std::snprintf(line, sizeof(line), "h = %.2f nats, %.0f deg, %.2f m", port.entropy, port.azimuth * 180.0 / M_PI,
-                  port.range);
+    std::snprintf(line, sizeof(line), "track %u: h = %.2f nats, %.0f deg, %.2f m", static_cast<unsigned>(track.id),
+                  track.entropy, track.azimuth * 180.0 / M_PI, track.range);
     text.text = line;
     out.markers.push_back(text);
   }

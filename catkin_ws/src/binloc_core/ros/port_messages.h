@@ -29,8 +29,9 @@ void toMsg(const binloc::component::StatePort& port, binloc_msgs::ComponentState
 void toLcm(const binloc::component::PosteriorPort& port, binloc_lcm::posterior_t& msg);
 void toLcm(const binloc::component::CommandPort& port, binloc_lcm::motion_command_t& msg);
 
-/// The rviz picture of a posterior: the head, each hypothesis's 99% ellipse shaded by its weight,
-/// the moment-matched estimate, the head's path (odom) and the entropy as text.
+/// The rviz picture of a posterior: the head; for each track, each hypothesis's 99% ellipse shaded
+/// by its weight within the track, the moment-matched estimate and a line of text (id, entropy,
+/// azimuth, range); the head's path (odom).
 visualization_msgs::MarkerArray markers(const binloc::component::PosteriorPort& port, const Frames& frames,
                                         const std::deque<binloc::Pose2>& head_path);
 

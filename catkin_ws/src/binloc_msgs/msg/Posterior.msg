@@ -1,11 +1,5 @@
-# Stage 2 output for one filter step. header.frame_id is the head frame.
+# Stage 2 output for one filter step: one Track per source. header.frame_id is the head frame,
+# header.stamp the analysis window's time. Until several sources are tracked, the filter makes
+# exactly one track (id 1), uninitialised until it self-initialises.
 std_msgs/Header header
-bool initialised             # false until the filter has self-initialised from active windows
-Hypothesis[] hypotheses      # the Gaussian mixture, heaviest first
-float64[2] mean              # m, moment-matched mean (x, y)
-float64[4] covariance        # m^2, moment-matched covariance, row-major 2x2
-float64 entropy              # nats, 1 + ln(2 pi) + 0.5 ln det(covariance)
-float64 azimuth              # rad, atan2(y, x) of the moment-matched mean
-float64 range                # m, |mean|
-uint32 most_probable         # index into hypotheses
-bool front_back_resolved     # true when the weight on the other side of the interaural axis is negligible
+Track[] tracks

@@ -39,26 +39,53 @@ T lcmRoundTrip(const T& in) {
   return out;
 }
 
+// Two tracks of different lengths, so that a mix-up of their arrays shows; the second id is the
+// largest a uint32 holds.
+binloc_msgs::Track sampleTrack(uint32_t id, int hypotheses, double offset) {
+  binloc_msgs::Track t;
+  t.id = id;
+  t.initialised = true;
+  for (int i = 0; i < hypotheses; ++i) {
+    binloc_msgs::Hypothesis h;
+    h.weight = 0.2 * (i + 1) + offset;
+    h.mean = {{1.0 + i + offset, -0.5 * i}};
+    h.covariance = {{0.1, 0.01 * i, 0.01 * i, 0.2 + offset}};
+    t.hypotheses.push_back(h);
+  }
+  t.mean = {{1.5 + offset, -0.25}};
+  t.covariance = {{0.3, 0.02, 0.02, 0.4 + offset}};
+  t.entropy = 1.234 + offset;
+  t.azimuth = -0.1651;
+  t.range = 1.52 + offset;
+  t.most_probable = static_cast<uint32_t>(hypotheses - 1);
+  t.front_back_resolved = offset == 0.0;
+  return t;
+}
+
 binloc_msgs::Posterior samplePosterior() {
   binloc_msgs::Posterior p;
   p.header.stamp = ros::Time(12, 345);
   p.header.frame_id = "head";
-  p.initialised = true;
-  for (int i = 0; i < 3; ++i) {
-    binloc_msgs::Hypothesis h;
-    h.weight = 0.2 * (i + 1);
-    h.mean = {{1.0 + i, -0.5 * i}};
-    h.covariance = {{0.1, 0.01 * i, 0.01 * i, 0.2}};
-    p.hypotheses.push_back(h);
-  }
-  p.mean = {{1.5, -0.25}};
-  p.covariance = {{0.3, 0.02, 0.02, 0.4}};
-  p.entropy = 1.234;
-  p.azimuth = -0.1651;
-  p.range = 1.52;
-  p.most_probable = 2;
-  p.front_back_resolved = true;
+  p.tracks = {sampleTrack(1, 3, 0.0), sampleTrack(4294967295u, 1, 0.5)};
   return p;
+}
+
+void expectSameTrack(const binloc_msgs::Track& q, const binloc_msgs::Track& p) {
+  EXPECT_EQ(q.id, p.id);
+  EXPECT_EQ(q.initialised, p.initialised);
+  ASSERT_EQ(q.hypotheses.size(), p.hypotheses.size());
+  for (std::size_t i = 0; i < p.hypotheses.size(); ++i) {
+    EXPECT_EQ(q.hypotheses[i].weight, p.hypotheses[i].weight);
+    EXPECT_EQ(q.hypotheses[i].mean, p.hypotheses[i].mean);
+    EXPECT_EQ(q.hypotheses[i].covariance, p.hypotheses[i].covariance);
+  }
+  EXPECT_EQ(q.mean, p.mean);
+  EXPECT_EQ(q.covariance, p.covariance);
+  EXPECT_EQ(q.entropy, p.entropy);
+  EXPECT_EQ(q.azimuth, p.azimuth);
+  EXPECT_EQ(q.range, p.range);
+  EXPECT_EQ(q.most_probable, p.most_probable);
+  EXPECT_EQ(q.front_back_resolved, p.front_back_resolved);
 }
 
 }  // namespace
@@ -109,14 +136,10 @@ TEST(RosRoundTrip, AzimuthLikelihood) {
 TEST(RosRoundTrip, PosteriorAndAction) {
   const auto p = samplePosterior();
   const auto q = rosRoundTrip(p);
-  ASSERT_EQ(q.hypotheses.size(), 3u);
-  EXPECT_EQ(q.hypotheses[2].weight, p.hypotheses[2].weight);
-  EXPECT_EQ(q.hypotheses[1].covariance, p.hypotheses[1].covariance);
-  EXPECT_EQ(q.mean, p.mean);
-  EXPECT_EQ(q.covariance, p.covariance);
-  EXPECT_EQ(q.entropy, p.entropy);
-  EXPECT_EQ(q.most_probable, 2u);
-  EXPECT_TRUE(q.front_back_resolved);
+  EXPECT_EQ(q.header.stamp, p.header.stamp);
+  ASSERT_EQ(q.tracks.size(), 2u);
+  expectSameTrack(q.tracks[0], p.tracks[0]);
+  expectSameTrack(q.tracks[1], p.tracks[1]);
 
   binloc_msgs::LocalizeResult r;
   r.estimate = p;
@@ -126,7 +149,16 @@ TEST(RosRoundTrip, PosteriorAndAction) {
   const auto s = rosRoundTrip(r);
   EXPECT_EQ(s.exception, "e_no_audio");
   EXPECT_EQ(s.detail, r.detail);
-  EXPECT_EQ(s.estimate.hypotheses.size(), 3u);
+  ASSERT_EQ(s.estimate.tracks.size(), 2u);
+  expectSameTrack(s.estimate.tracks[1], p.tracks[1]);
+
+  binloc_msgs::LocalizeFeedback f;
+  f.entropy = 1.734;
+  f.estimate = p;
+  const auto g = rosRoundTrip(f);
+  EXPECT_EQ(g.entropy, 1.734);
+  ASSERT_EQ(g.estimate.tracks.size(), 2u);
+  expectSameTrack(g.estimate.tracks[0], p.tracks[0]);
 
   binloc_msgs::SetStrategy::Request req;
   req.strategy = "info_horizon";
@@ -134,30 +166,55 @@ TEST(RosRoundTrip, PosteriorAndAction) {
 }
 
 TEST(LcmRoundTrip, Posterior) {
+  binloc_lcm::track_t a;
+  a.id = 4294967295;  // the largest Track id: int64 holds it
+  a.initialised = true;
+  a.hypothesis_count = 2;
+  a.weight = {0.7, 0.3};
+  a.mean_x = {1.0, -1.0};
+  a.mean_y = {0.5, 0.5};
+  a.cov = {{0.1, 0.0, 0.0, 0.1}, {0.2, 0.01, 0.01, 0.3}};
+  a.mean[0] = 0.4; a.mean[1] = 0.5;
+  for (int i = 0; i < 4; ++i) a.covariance[i] = 0.1 * i;
+  a.entropy = 0.9;
+  a.azimuth = 0.89;
+  a.range = 0.64;
+  a.most_probable = 0;
+  a.front_back_resolved = false;
+  binloc_lcm::track_t b;  // uninitialised, no hypotheses
+  b.id = 2;
+  b.initialised = false;
+  b.hypothesis_count = 0;
+  b.mean[0] = b.mean[1] = 0.0;
+  for (double& c : b.covariance) c = 0.0;
+  b.entropy = b.azimuth = b.range = 0.0;
+  b.most_probable = 0;
+  b.front_back_resolved = false;
   binloc_lcm::posterior_t p;
   p.utime = 1700000000123456;
-  p.initialised = true;
-  p.hypothesis_count = 2;
-  p.weight = {0.7, 0.3};
-  p.mean_x = {1.0, -1.0};
-  p.mean_y = {0.5, 0.5};
-  p.cov = {{0.1, 0.0, 0.0, 0.1}, {0.2, 0.01, 0.01, 0.3}};
-  p.mean[0] = 0.4; p.mean[1] = 0.5;
-  for (int i = 0; i < 4; ++i) p.covariance[i] = 0.1 * i;
-  p.entropy = 0.9;
-  p.azimuth = 0.89;
-  p.range = 0.64;
-  p.front_back_resolved = false;
+  p.track_count = 2;
+  p.tracks = {a, b};
   const auto q = lcmRoundTrip(p);
   EXPECT_EQ(q.utime, p.utime);
-  EXPECT_EQ(q.hypothesis_count, 2);
-  EXPECT_EQ(q.weight, p.weight);
-  EXPECT_EQ(q.mean_x, p.mean_x);
-  EXPECT_EQ(q.cov, p.cov);
-  EXPECT_EQ(q.mean[1], 0.5);
-  EXPECT_EQ(q.covariance[3], p.covariance[3]);
-  EXPECT_EQ(q.entropy, 0.9);
-  EXPECT_FALSE(q.front_back_resolved);
+  ASSERT_EQ(q.track_count, 2);
+  ASSERT_EQ(q.tracks.size(), 2u);
+  const binloc_lcm::track_t& qa = q.tracks[0];
+  EXPECT_EQ(qa.id, 4294967295);
+  EXPECT_TRUE(qa.initialised);
+  EXPECT_EQ(qa.hypothesis_count, 2);
+  EXPECT_EQ(qa.weight, a.weight);
+  EXPECT_EQ(qa.mean_x, a.mean_x);
+  EXPECT_EQ(qa.mean_y, a.mean_y);
+  EXPECT_EQ(qa.cov, a.cov);
+  EXPECT_EQ(qa.mean[1], 0.5);
+  EXPECT_EQ(qa.covariance[3], a.covariance[3]);
+  EXPECT_EQ(qa.entropy, 0.9);
+  EXPECT_EQ(qa.azimuth, 0.89);
+  EXPECT_EQ(qa.range, 0.64);
+  EXPECT_FALSE(qa.front_back_resolved);
+  EXPECT_EQ(q.tracks[1].id, 2);
+  EXPECT_FALSE(q.tracks[1].initialised);
+  EXPECT_EQ(q.tracks[1].hypothesis_count, 0);
 }
 
 TEST(LcmRoundTrip, CommandAndNeck) {

@@ -2,7 +2,7 @@
 import io
 import unittest
 
-from binloc_msgs.msg import BinauralAudio, Hypothesis, Posterior
+from binloc_msgs.msg import BinauralAudio, Hypothesis, Posterior, Track
 
 
 def round_trip(msg):
@@ -23,14 +23,18 @@ class RoundTrip(unittest.TestCase):
         self.assertEqual(b.channel_names, ['left', 'right'])
 
     def test_posterior(self):
-        p = Posterior(initialised=True, entropy=1.5, azimuth=0.3, range=2.0, most_probable=1,
+        first = Track(id=1, initialised=True, entropy=1.5, azimuth=0.3, range=2.0, most_probable=1,
                       hypotheses=[Hypothesis(weight=0.4, mean=[1.0, 2.0], covariance=[1, 0, 0, 1]),
                                   Hypothesis(weight=0.6, mean=[-1.0, 2.0], covariance=[2, 0.1, 0.1, 1])])
-        q = round_trip(p)
-        self.assertEqual(len(q.hypotheses), 2)
-        self.assertAlmostEqual(q.hypotheses[1].covariance[1], 0.1)
-        self.assertEqual(q.most_probable, 1)
-        self.assertTrue(q.initialised)
+        second = Track(id=2 ** 32 - 1, initialised=False)
+        q = round_trip(Posterior(tracks=[first, second]))
+        self.assertEqual([t.id for t in q.tracks], [1, 2 ** 32 - 1])
+        self.assertEqual(len(q.tracks[0].hypotheses), 2)
+        self.assertAlmostEqual(q.tracks[0].hypotheses[1].covariance[1], 0.1)
+        self.assertEqual(q.tracks[0].most_probable, 1)
+        self.assertTrue(q.tracks[0].initialised)
+        self.assertFalse(q.tracks[1].initialised)
+        self.assertEqual(len(q.tracks[1].hypotheses), 0)
 
 
 if __name__ == '__main__':

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Plots of a binloc run in the manner of the seed paper's Figure 2: the head's path with the 99%
-ellipses of the posterior's hypotheses at three times (2(a)-(c)), and the entropy of the
-moment-matched posterior against time (2(d)); prints the final estimate against the truth.
+ellipses of the posterior's hypotheses (those of every track) at three times (2(a)-(c)), and
+the entropy of the moment-matched posterior (with several tracks, the least certain one's)
+against time (2(d)); prints each track's final estimate against the truth.
 
   binloc_plot.py --bag RUN.bag --out DIR            # sim.launch / robot bag: hypotheses from
                                                     # /binloc/posterior, head pose from tf
@@ -27,7 +28,8 @@ from binloc_eval import ellipse  # noqa: E402
 
 class Frame:
     """One filter step: t (s from the run's start), head (x, y, yaw) in the world or None, the
-    hypotheses [(weight, mean (2,), cov (2, 2))] in the world, the entropy, the truth in the world."""
+    hypotheses [(weight, mean (2,), cov (2, 2))] of the initialised tracks in the world, the
+    entropy, the truth in the world."""
 
     def __init__(self, t, head, hypotheses, entropy, truth):
         self.t, self.head, self.hypotheses, self.entropy, self.truth = t, head, hypotheses, entropy, truth
@@ -49,22 +51,26 @@ def frames_from_bag(path):
     t0 = run.posteriors[0][0]
     frames = []
     for (t, p), head in zip(run.posteriors, run.head):
+        live = [k for k in p.tracks if k.initialised]
         hyps = []
-        if head is not None and p.initialised:
-            for h in p.hypotheses:
+        if head is not None:
+            for h in (h for k in live for h in k.hypotheses):
                 m, c = to_world(head, h.mean, np.array(h.covariance).reshape(2, 2))
                 hyps.append((h.weight, m, c))
-        frames.append(Frame(t - t0, head, hyps, p.entropy if p.initialised else float('nan'),
+        # the least certain track's entropy: the one a Localize goal waits for
+        frames.append(Frame(t - t0, head, hyps, max(k.entropy for k in live) if live else float('nan'),
                             run.source_in('odom', t)))
     t, last = run.posteriors[-1]
     truth = run.truth_at(t)
-    summary = None
-    if last.initialised and truth is not None:
-        summary = describe(score(last.mean, truth), last.entropy, last.front_back_resolved)
-    elif last.initialised:
-        summary = 'azimuth %.1f deg, range %.2f m, entropy %.2f nats (no ground truth in the bag)' % (
-            math.degrees(last.azimuth), last.range, last.entropy)
-    return frames, summary
+    summaries = []
+    for k in (k for k in last.tracks if k.initialised):
+        if truth is not None:
+            line = describe(score(k.mean, truth), k.entropy, k.front_back_resolved)
+        else:
+            line = 'azimuth %.1f deg, range %.2f m, entropy %.2f nats (no ground truth in the bag)' % (
+                math.degrees(k.azimuth), k.range, k.entropy)
+        summaries.append('(track %d): %s' % (k.id, line))
+    return frames, summaries
 
 
 def read_csv(path, columns):
@@ -95,7 +101,7 @@ def frames_from_csv(path, trajectory, source):
         elif r['x_world'] != '':
             hyps.append((1.0, np.array([float(r['x_world']), float(r['y_world'])]), None))
         frames.append(Frame(t, head, hyps, float(r['entropy']) if r['entropy'] != '' else float('nan'), source))
-    return frames, None
+    return frames, []
 
 
 def plot_trajectory(frames, path, title):
@@ -182,9 +188,9 @@ def main(argv=None):
         if not os.path.isfile(path):
             raise ValueError('no such file %s' % path)
         if args.bag:
-            frames, summary = frames_from_bag(path)
+            frames, summaries = frames_from_bag(path)
         else:
-            frames, summary = frames_from_csv(path, args.trajectory, tuple(args.source) if args.source else None)
+            frames, summaries = frames_from_csv(path, args.trajectory, tuple(args.source) if args.source else None)
         os.makedirs(args.out, exist_ok=True)
         name = os.path.splitext(os.path.basename(path))[0]
         outputs = [os.path.join(args.out, name + '_trajectory.png'), os.path.join(args.out, name + '_entropy.png')]
@@ -193,8 +199,8 @@ def main(argv=None):
     except (ValueError, KeyError, OSError, rosbag.ROSBagException) as e:  # bad input: its reason, no traceback
         sys.stderr.write('binloc_plot: %s: %s\n' % (path, e))
         return 1
-    if summary:
-        print('final estimate: %s' % summary)
+    for summary in summaries:
+        print('final estimate %s' % summary)
     print('plots: %s' % ' '.join(outputs))
     return 0
 

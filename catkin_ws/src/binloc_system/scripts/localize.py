@@ -84,11 +84,12 @@ def main():
     result = client.get_result()
     if result is None:
         return
-    e = result.estimate
-    rospy.loginfo('localize: ended (%s%s): azimuth %.1f deg, range %.2f m, entropy %.2f nats, front/back %s',
-                  'success' if result.success else result.exception,
-                  (': ' + result.detail) if result.detail else '', e.azimuth * 57.29577951308232, e.range,
-                  e.entropy, 'resolved' if e.front_back_resolved else 'ambiguous')
+    rospy.loginfo('localize: ended (%s%s)', 'success' if result.success else result.exception,
+                  (': ' + result.detail) if result.detail else '')
+    for e in result.estimate.tracks:
+        rospy.loginfo('localize: track %d: azimuth %.1f deg, range %.2f m, entropy %.2f nats, front/back %s', e.id,
+                      e.azimuth * 57.29577951308232, e.range, e.entropy,
+                      'resolved' if e.front_back_resolved else 'ambiguous')
     rospy.spin()  # stay up so that roslaunch's required/respawn logic does not mistake the end
 
 

@@ -170,11 +170,12 @@ class Soak:
         post = self.monitor.posterior_last
         ended = [r for r in self.operator.results if r[0] >= placed_at]
         loc = {'placement': k, 'completed': False, 'ended': ended[0][1] if ended else None}
-        if post is not None and post[1].initialised and post[0] > placed_at:
+        track = post[1].tracks[0] if post is not None and post[1].tracks else None  # one source, one track
+        if track is not None and track.initialised and post[0] > placed_at:
             truth, skew = self.monitor.truth_at(post[1].header.stamp.to_sec())
             if truth is not None and skew < 0.1:
-                loc.update(score(post[1].mean, truth))
-                loc.update({'entropy': post[1].entropy, 'front_back_resolved': post[1].front_back_resolved,
+                loc.update(score(track.mean, truth))
+                loc.update({'entropy': track.entropy, 'front_back_resolved': track.front_back_resolved,
                             'completed': not ended})
         self.localisations.append(loc)
         if 'azimuth_error_deg' in loc:

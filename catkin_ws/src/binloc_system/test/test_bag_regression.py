@@ -25,12 +25,12 @@ from binloc_system.bag import Run
 from binloc_system.score import describe, hypotheses_sides, score
 
 
-def radial_sd(posterior):
-    """Standard deviation of the moment-matched posterior along its own bearing (m)."""
-    x, y = posterior.mean
+def radial_sd(track):
+    """Standard deviation of a track's moment-matched posterior along its own bearing (m)."""
+    x, y = track.mean
     r = math.hypot(x, y)
     ux, uy = x / r, y / r
-    c = posterior.covariance
+    c = track.covariance
     return math.sqrt(ux * ux * c[0] + 2.0 * ux * uy * c[1] + uy * uy * c[3])
 
 
@@ -56,10 +56,12 @@ class BagRegression(unittest.TestCase):
             time.sleep(0.05)
         self.assertGreaterEqual(rospy.get_time(), run.end - 0.2, 'the bag did not play to its end')
         with self.lock:
-            post = self.last
-        self.assertIsNotNone(post, 'the replayed component published no posterior')
+            posterior = self.last
+        self.assertIsNotNone(posterior, 'the replayed component published no posterior')
+        self.assertEqual([t.id for t in posterior.tracks], [1], 'the filter makes one track, id 1')
+        post = posterior.tracks[0]
         self.assertTrue(post.initialised, 'the filter never initialised on the bag')
-        truth = run.truth_at(post.header.stamp.to_sec())
+        truth = run.truth_at(posterior.header.stamp.to_sec())
         self.assertIsNotNone(truth, 'no ground truth near the last posterior')
         front, back = hypotheses_sides(post)
         s = score(post.mean, truth)

@@ -29,7 +29,7 @@ class PlotTool(unittest.TestCase):
         p = run('--bag', FIXTURE, '--out', self.out)
         self.assertEqual(p.returncode, 0, p.stderr)
         # the fixture's own live run ends resolved, behind-left, at the keep-out radius
-        self.assertIn('final estimate: azimuth', p.stdout)
+        self.assertIn('final estimate (track 1): azimuth', p.stdout)
         self.assertIn('front/back correct (resolved)', p.stdout)
         self.assertPngs('info_gradient')
 

@@ -62,9 +62,11 @@ class ClosedLoop(unittest.TestCase):
             self.fail('Localize ended %.1f s after it started: %s %s' % (t - self.goal_active_at, r.exception, r.detail))
         with self.lock:
             self.assertTrue(self.posteriors, 'no posterior on /binloc/posterior')
-            post = self.posteriors[-1]
+            posterior = self.posteriors[-1]
+        self.assertEqual([t.id for t in posterior.tracks], [1], 'the filter makes one track, id 1')
+        post = posterior.tracks[0]
         self.assertTrue(post.initialised, 'the filter never initialised')
-        truth, skew = self.truth_at(post.header.stamp.to_sec())
+        truth, skew = self.truth_at(posterior.header.stamp.to_sec())
         self.assertLess(skew, 0.05, 'no ground truth near the posterior\'s time')
         self.assertLess(truth[0], 0.0, 'the scenario must put the source behind the head')
         s = score(post.mean, truth)

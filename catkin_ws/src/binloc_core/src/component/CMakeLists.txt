@@ -10,7 +10,8 @@ add_library(binloc_component
   maths_pipeline.cpp
   periodic.cpp
   ports.cpp
-  pose_history.cpp)
+  pose_history.cpp
+  track_port.cpp)
 target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter
   binloc_control Threads::Threads)
 
@@ -24,7 +25,8 @@ if(CATKIN_ENABLE_TESTING)
     ${component_test_dir}/test_pose_history.cpp
     ${component_test_dir}/test_periodic.cpp
     ${component_test_dir}/test_component.cpp
-    ${component_test_dir}/test_bad_numbers.cpp)
+    ${component_test_dir}/test_bad_numbers.cpp
+    ${component_test_dir}/test_posterior_port.cpp)
   target_link_libraries(test_component binloc_component gtest_main)
   # Its own binary: it replaces malloc and the global operator new to count allocations.
   catkin_add_gtest(test_component_no_alloc ${component_test_dir}/test_no_alloc.cpp)

@@ -354,7 +354,7 @@ CodelState Component::execCodel() {
     return CodelState::stop;
   }
   const PosteriorPort& post = posterior_.lastPublished();
-  if (post.initialised && post.entropy < goal_threshold_) {
+  if (goalEntropy(post) < goal_threshold_) {  // every track initialised and certain
     localize_.succeed();
     return CodelState::stop;
   }

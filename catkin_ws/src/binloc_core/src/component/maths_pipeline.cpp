@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "binloc/component/track_port.h"
 
 namespace binloc {
 namespace component {
@@ -60,50 +61,10 @@ void MathsPipeline::filter(const Pose2& head_motion, double dt, const Likelihood
     filter_.update(mixture_);
   }
 
-  const Mixture& h = filter_.hypotheses();
   out.filter_health = filter_.health();
-  out.initialised = filter_.initialised();
-  out.count = std::min(h.size(), kMaxHypotheses);
-  for (std::size_t i = 0; i < out.count; ++i) order_[i] = static_cast<int>(i);
-  std::sort(order_.begin(), order_.begin() + out.count,
-            [&h](int a, int b) { return h[a].weight > h[b].weight; });
-  for (std::size_t i = 0; i < out.count; ++i) {
-    const Hypothesis& src = h[order_[i]];
-    HypothesisValue& dst = out.hypotheses[i];
-    dst.weight = src.weight;
-    dst.mean[0] = src.gaussian.mean.x();
-    dst.mean[1] = src.gaussian.mean.y();
-    dst.cov[0] = src.gaussian.cov(0, 0);
-    dst.cov[1] = src.gaussian.cov(0, 1);
-    dst.cov[2] = src.gaussian.cov(1, 0);
-    dst.cov[3] = src.gaussian.cov(1, 1);
-  }
-  out.most_probable = 0;  // heaviest first
-  if (!out.initialised) {
-    std::fill_n(out.mean, 2, 0.0);  // the port's buffer still holds an older step's numbers
-    std::fill_n(out.cov, 4, 0.0);
-    out.entropy = out.azimuth = out.range = 0.0;
-    out.front_back_resolved = false;
-    return;
-  }
-  const Gaussian2 mm = filter_.momentMatched();
-  out.mean[0] = mm.mean.x();
-  out.mean[1] = mm.mean.y();
-  out.cov[0] = mm.cov(0, 0);
-  out.cov[1] = mm.cov(0, 1);
-  out.cov[2] = mm.cov(1, 0);
-  out.cov[3] = mm.cov(1, 1);
-  out.entropy = filter_.entropy();
-  out.azimuth = std::atan2(mm.mean.y(), mm.mean.x());
-  out.range = mm.mean.norm();
-  // Front/back: the weight of the hypotheses on the other side of the interaural axis (x = 0)
-  // from the heaviest one.
-  const bool front = h[order_[0]].gaussian.mean.x() >= 0.0;
-  double other_side = 0.0;
-  for (const Hypothesis& hyp : h) {
-    if ((hyp.gaussian.mean.x() >= 0.0) != front) other_side += hyp.weight;
-  }
-  out.front_back_resolved = other_side < config_.front_back_resolved_weight;
+  out.track_count = 1;  // the filter's one source, until several are tracked (issue 16)
+  out.tracks[0].id = kSingleTrackId;
+  writeTrack(filter_, config_.front_back_resolved_weight, order_, out.tracks[0]);
 }
 
 void MathsPipeline::control(double neck_angle, CommandPort& out) {

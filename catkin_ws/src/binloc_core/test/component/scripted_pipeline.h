@@ -17,6 +17,10 @@ struct Script {
   std::vector<Pose2> motions;                      // head motions the filter was given
   std::vector<double> dts;
   std::vector<int> nan_posterior_at;               // filter steps (1-based) whose entropy is NaN
+  // A second track (id 2) when > 0: initialised from this filter step on (1-based), its entropy
+  // that of the first plus second_track_lag.
+  int second_track_from = 0;
+  double second_track_lag = 0.0;
   int estimates = 0, filter_resets = 0, control_resets = 0, controls = 0;
   std::string strategy;
   double last_neck_angle = 0.0;
@@ -50,15 +54,26 @@ class ScriptedPipeline : public Pipeline {
   void filter(const Pose2& head_motion, double dt, const LikelihoodPort&, PosteriorPort& out) override {
     s_.motions.push_back(head_motion);
     s_.dts.push_back(dt);
-    out.initialised = true;
-    out.entropy = s_.entropy_start - s_.entropy_step * static_cast<double>(s_.motions.size());
-    out.count = 1;
-    out.hypotheses[0].weight = 1.0;
-    out.mean[0] = 1.0;
-    out.mean[1] = 0.0;
+    out.track_count = 1;
+    TrackValue& track = out.tracks[0];
+    track.id = kSingleTrackId;
+    track.initialised = true;
+    track.entropy = s_.entropy_start - s_.entropy_step * static_cast<double>(s_.motions.size());
+    track.count = 1;
+    track.hypotheses[0].weight = 1.0;
+    track.mean[0] = 1.0;
+    track.mean[1] = 0.0;
     // A scripted numerical blow-up at the filter steps listed.
     for (int k : s_.nan_posterior_at)
-      if (k == static_cast<int>(s_.motions.size())) out.entropy = std::numeric_limits<double>::quiet_NaN();
+      if (k == static_cast<int>(s_.motions.size())) track.entropy = std::numeric_limits<double>::quiet_NaN();
+    if (s_.second_track_from > 0) {
+      out.track_count = 2;
+      TrackValue& second = out.tracks[1];
+      second = track;
+      second.id = kSingleTrackId + 1;
+      second.initialised = static_cast<int>(s_.motions.size()) >= s_.second_track_from;
+      second.entropy = second.initialised ? track.entropy + s_.second_track_lag : 0.0;
+    }
   }
   void resetFilter() override { ++s_.filter_resets; }
   void selectStrategy(const char* name) override { s_.strategy = name; }

@@ -62,7 +62,7 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
     cycle();
     if (component->posteriorPort().fetch()) {
       EXPECT_TRUE(allFinite(component->posteriorPort().front())) << "cycle " << i;
-      EXPECT_TRUE(std::isfinite(component->posteriorPort().front().entropy));
+      EXPECT_TRUE(std::isfinite(component->posteriorPort().front().tracks[0].entropy));
     }
     ASSERT_TRUE(component->statePort().fetch());
     const StatePort& s = component->statePort().front();
@@ -80,7 +80,7 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
   ASSERT_TRUE(ended);
   EXPECT_EQ(event.instance, id);
   EXPECT_EQ(event.end, ActivityEnd::succeeded);
-  EXPECT_TRUE(std::isfinite(event.estimate.entropy));
+  EXPECT_TRUE(std::isfinite(event.estimate.tracks[0].entropy));
   EXPECT_EQ(component->statePort().front().posterior_rejections, 1u);
   EXPECT_EQ(component->statePort().front().filter_steps + 1, component->statePort().front().windows);
 }

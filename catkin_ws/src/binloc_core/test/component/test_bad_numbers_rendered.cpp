@@ -64,9 +64,10 @@ Outcome run(const HrtfSet& hrtf, bool faults) {
   }
   r.state = component.statePort().front();
   const PosteriorPort& p = component.posteriorPort().front();
-  const Eigen::Vector2d estimate = p.head_in_odom.transform(Eigen::Vector2d(p.mean[0], p.mean[1]));
+  const TrackValue& track = p.tracks[0];
+  const Eigen::Vector2d estimate = p.head_in_odom.transform(Eigen::Vector2d(track.mean[0], track.mean[1]));
   r.final_error = (estimate - feed.source()).norm();
-  r.final_entropy = p.entropy;
+  r.final_entropy = track.entropy;
   return r;
 }
 

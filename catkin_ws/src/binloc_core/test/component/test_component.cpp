@@ -20,16 +20,47 @@ TEST_F(ComponentTest, LocalizeSucceedsOnceTheEntropyFallsBelowTheThreshold) {
   EXPECT_EQ(event.instance, id);
   EXPECT_EQ(event.end, ActivityEnd::succeeded);
   EXPECT_FALSE(event.exception);
-  EXPECT_LT(event.estimate.entropy, 2.45);
+  EXPECT_LT(event.estimate.tracks[0].entropy, 2.45);
   // Exec at cycle 6 saw entropy 2.3 and yielded stop; the stop codel ran at cycle 8, and the
   // result carries the newest posterior then (filter step 9).
-  EXPECT_NEAR(event.estimate.entropy, 2.1, 1e-12);
+  EXPECT_NEAR(event.estimate.tracks[0].entropy, 2.1, 1e-12);
   // The stop codel leaves the zero command on the command port.
   ASSERT_TRUE(component->commandPort().fetch());
   EXPECT_FALSE(component->commandPort().front().moving);
   EXPECT_EQ(component->commandPort().front().neck_velocity, 0.0);
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().codel, CodelState::ether);
+}
+
+TEST_F(ComponentTest, WithSeveralTracksLocalizeSucceedsOnlyOnceEveryTrackIsCertain) {
+  // Track 1 falls below 2.45 at filter step 6 (2.4); track 2 is uninitialised until step 9 and
+  // then 0.5 nats above track 1, so it falls below at step 11 (3.0 + 0.5 - 1.1 = 2.4).
+  script.second_track_from = 9;
+  script.second_track_lag = 0.5;
+  for (int i = 0; i < 4; ++i) cycle();
+  localize(2.45);
+  ActivityEvent event;
+  ASSERT_TRUE(runUntilEvent(event));
+  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  ASSERT_EQ(event.estimate.track_count, 2u);
+  EXPECT_EQ(event.estimate.tracks[0].id, kSingleTrackId);
+  EXPECT_EQ(event.estimate.tracks[1].id, kSingleTrackId + 1);
+  EXPECT_TRUE(event.estimate.tracks[1].initialised);
+  // Exec at cycle 10 saw step 11's posterior and yielded stop; the stop codel ran at cycle 12,
+  // with step 13's posterior: 3.0 - 1.3 = 1.7 and 2.2.
+  EXPECT_NEAR(event.estimate.tracks[0].entropy, 1.7, 1e-12);
+  EXPECT_NEAR(event.estimate.tracks[1].entropy, 2.2, 1e-12);
+}
+
+TEST_F(ComponentTest, LocalizeDoesNotSucceedWhileATrackIsUninitialised) {
+  script.second_track_from = 1000;  // never
+  cycle();
+  localize(2.45, 1.0);
+  ActivityEvent event;
+  ASSERT_TRUE(runUntilEvent(event));
+  EXPECT_EQ(event.end, ActivityEnd::failed);
+  EXPECT_EQ(event.exception.code, ExceptionCode::e_timeout);
+  EXPECT_LT(event.estimate.tracks[0].entropy, 2.45 - 1.0) << "the first track alone was certain long before";
 }
 
 TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {

@@ -85,7 +85,7 @@ class NoAllocation : public ::testing::Test {
     std::string error;
     ASSERT_GT(component_->localize(goal, error), 0u) << error;
     for (int i = 0; i < 40; ++i) cycle();
-    ASSERT_TRUE(component_->posteriorPort().front().initialised) << "the filter never initialised: test is void";
+    ASSERT_TRUE(component_->posteriorPort().front().tracks[0].initialised) << "the filter never initialised: test is void";
     ASSERT_EQ(component_->statePort().front().codel, CodelState::exec);
   }
 

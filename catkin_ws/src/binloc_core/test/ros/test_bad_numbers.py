@@ -50,9 +50,11 @@ class BadNumbersTest(unittest.TestCase):
             self.last_stamp = msg.header.stamp.to_sec()
 
     def posterior(self, msg):
-        numbers = list(msg.mean) + list(msg.covariance) + [msg.entropy, msg.azimuth, msg.range]
-        for h in msg.hypotheses:
-            numbers += [h.weight] + list(h.mean) + list(h.covariance)
+        numbers = []
+        for t in msg.tracks:
+            numbers += list(t.mean) + list(t.covariance) + [t.entropy, t.azimuth, t.range]
+            for h in t.hypotheses:
+                numbers += [h.weight] + list(h.mean) + list(h.covariance)
         with self.lock:
             self.posteriors += 1
             if not all(math.isfinite(v) for v in numbers):
@@ -88,7 +90,8 @@ class BadNumbersTest(unittest.TestCase):
         self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED,
                          'ended %d: %s %s' % (client.get_state(), result.exception, result.detail))
         ended_at = self.audio_time()
-        x, y = estimate_in_odom(tf_buffer, result.estimate)
+        track = result.estimate.tracks[0]  # the filter's one track
+        x, y = estimate_in_odom(tf_buffer, result.estimate, track)
         error = math.hypot(x - truth[0], y - truth[1])
 
         # Past the faults, and past one more diagnostics report: every count is final.
@@ -105,7 +108,7 @@ class BadNumbersTest(unittest.TestCase):
                       'audio seen %d chunks, %d with NaN/Inf (%d samples), %d silent; component: %d NaN/Inf '
                       'chunks (%d samples), %d NaN/Inf windows, %d silent windows, %d windows, %d chunks dropped, '
                       '%d filter faults, %d posteriors rejected; %d posteriors received, all finite: %s',
-                      ended_at, faults_until, error, result.estimate.entropy, seen[0], seen[1], seen[2], seen[3],
+                      ended_at, faults_until, error, track.entropy, seen[0], seen[1], seen[2], seen[3],
                       state.nonfinite_chunks, state.nonfinite_samples, state.nonfinite_windows, state.silent_windows,
                       state.windows, state.audio_dropped_chunks,
                       state.filter_rejected_components + state.filter_dropped_hypotheses + state.filter_resets,

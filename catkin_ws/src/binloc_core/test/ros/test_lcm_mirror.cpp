@@ -1,5 +1,6 @@
 // Rostest: the LCM mirror (channel BINLOC_POSTERIOR) carries the same posteriors as the ROS
-// topic /binloc/posterior, value for value, matched by their stamp (utime = stamp in us).
+// topic /binloc/posterior, track for track and value for value, matched by their stamp
+// (utime = stamp in us).
 // LCM runs on the test's private network namespace (LCM_DEFAULT_URL, scripts/in_netns.sh).
 #include <binloc_lcm/posterior_t.hpp>
 #include <binloc_msgs/Posterior.h>
@@ -57,20 +58,28 @@ TEST(LcmMirror, CarriesTheSamePosteriorsAsTheRosTopic) {
     ++matched;
     const binloc_lcm::posterior_t& l = entry.second;
     const binloc_msgs::Posterior& r = ros_msg->second;
-    ASSERT_EQ(l.initialised, r.initialised);
-    ASSERT_EQ(static_cast<size_t>(l.hypothesis_count), r.hypotheses.size());
-    initialised += r.initialised;
-    EXPECT_EQ(l.entropy, r.entropy);
-    EXPECT_EQ(l.azimuth, r.azimuth);
-    EXPECT_EQ(l.range, r.range);
-    EXPECT_EQ(l.front_back_resolved, r.front_back_resolved);
-    for (int k = 0; k < 2; ++k) EXPECT_EQ(l.mean[k], r.mean[k]);
-    for (int k = 0; k < 4; ++k) EXPECT_EQ(l.covariance[k], r.covariance[k]);
-    for (size_t i = 0; i < r.hypotheses.size(); ++i) {
-      EXPECT_EQ(l.weight[i], r.hypotheses[i].weight);
-      EXPECT_EQ(l.mean_x[i], r.hypotheses[i].mean[0]);
-      EXPECT_EQ(l.mean_y[i], r.hypotheses[i].mean[1]);
-      for (int k = 0; k < 4; ++k) EXPECT_EQ(l.cov[i][k], r.hypotheses[i].covariance[k]);
+    ASSERT_EQ(static_cast<size_t>(l.track_count), r.tracks.size());
+    ASSERT_EQ(r.tracks.size(), 1u) << "the filter makes one track";
+    for (size_t t = 0; t < r.tracks.size(); ++t) {
+      const binloc_lcm::track_t& lt = l.tracks[t];
+      const binloc_msgs::Track& rt = r.tracks[t];
+      EXPECT_EQ(lt.id, static_cast<int64_t>(rt.id));
+      ASSERT_EQ(lt.initialised, rt.initialised);
+      ASSERT_EQ(static_cast<size_t>(lt.hypothesis_count), rt.hypotheses.size());
+      initialised += rt.initialised;
+      EXPECT_EQ(lt.entropy, rt.entropy);
+      EXPECT_EQ(lt.azimuth, rt.azimuth);
+      EXPECT_EQ(lt.range, rt.range);
+      EXPECT_EQ(lt.most_probable, static_cast<int32_t>(rt.most_probable));
+      EXPECT_EQ(lt.front_back_resolved, rt.front_back_resolved);
+      for (int k = 0; k < 2; ++k) EXPECT_EQ(lt.mean[k], rt.mean[k]);
+      for (int k = 0; k < 4; ++k) EXPECT_EQ(lt.covariance[k], rt.covariance[k]);
+      for (size_t i = 0; i < rt.hypotheses.size(); ++i) {
+        EXPECT_EQ(lt.weight[i], rt.hypotheses[i].weight);
+        EXPECT_EQ(lt.mean_x[i], rt.hypotheses[i].mean[0]);
+        EXPECT_EQ(lt.mean_y[i], rt.hypotheses[i].mean[1]);
+        for (int k = 0; k < 4; ++k) EXPECT_EQ(lt.cov[i][k], rt.hypotheses[i].covariance[k]);
+      }
     }
   }
   // About 80 steps in 4 s at 20 Hz; all but those published before a subscription connected

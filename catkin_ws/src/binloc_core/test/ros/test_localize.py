@@ -26,23 +26,30 @@ class LocalizeTest(unittest.TestCase):
         rospy.sleep(1.0)  # let audio and tf flow
         feedback = []
         client.send_goal(LocalizeGoal(strategy=strategy, entropy_threshold=threshold, timeout=timeout),
-                         feedback_cb=lambda f: feedback.append(f.entropy))
+                         feedback_cb=feedback.append)
         self.assertTrue(client.wait_for_result(rospy.Duration(timeout + 10)), 'no result')
         result = client.get_result()
         self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED,
                          'ended %d: %s %s' % (client.get_state(), result.exception, result.detail))
         self.assertTrue(result.success)
         self.assertEqual(result.exception, '')
-        self.assertLess(result.estimate.entropy, threshold)
+        self.assertEqual([t.id for t in result.estimate.tracks], [1], 'the filter makes one track, id 1')
+        track = result.estimate.tracks[0]
+        self.assertLess(track.entropy, threshold)
         self.assertTrue(feedback, 'no feedback')
-        self.assertGreater(feedback[0], result.estimate.entropy)
+        # The feedback's entropy is the goal's measure: the largest of the tracks', +inf while
+        # a track is not initialised.
+        for f in feedback:
+            expected = max(t.entropy if t.initialised else math.inf for t in f.estimate.tracks)
+            self.assertEqual(f.entropy, expected)
+        self.assertGreater(feedback[0].entropy, track.entropy)
         # The estimate is in the head frame at its window's time: into odom with tf.
-        x, y = estimate_in_odom(tf_buffer, result.estimate)
+        x, y = estimate_in_odom(tf_buffer, result.estimate, track)
         error = math.hypot(x - truth[0], y - truth[1])
         rospy.loginfo('Localize: %s, entropy %.2f after %d feedbacks, estimate (%.3f, %.3f), truth (%.3f, %.3f), '
-                      'error %.3f m', strategy, result.estimate.entropy, len(feedback), x, y, truth[0], truth[1], error)
+                      'error %.3f m', strategy, track.entropy, len(feedback), x, y, truth[0], truth[1], error)
         self.assertLess(error, rospy.get_param('~max_error'))
-        self.assertTrue(result.estimate.front_back_resolved)
+        self.assertTrue(track.front_back_resolved)
 
 
 if __name__ == '__main__':

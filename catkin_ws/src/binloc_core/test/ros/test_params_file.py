@@ -41,9 +41,12 @@ class ParamsFileTest(unittest.TestCase):
         client = actionlib.SimpleActionClient('/binloc/localize', LocalizeAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(30)))
         client.send_goal(LocalizeGoal(strategy='static', entropy_threshold=-1000.0))
-        self.wait_for(lambda: sum(p.initialised for p in self.posteriors) >= 40, 20, '40 initialised posteriors')
+        def tracks():  # the filter's one track of each posterior
+            return [p.tracks[0] for p in self.posteriors]
+
+        self.wait_for(lambda: sum(t.initialised for t in tracks()) >= 40, 20, '40 initialised posteriors')
         with self.lock:
-            counts = [len(p.hypotheses) for p in self.posteriors if p.initialised]
+            counts = [len(t.hypotheses) for t in tracks() if t.initialised]
         # The self-initialisation spawns its ranges (20) unpruned; every update after keeps the
         # heaviest max_hypotheses.
         self.assertLessEqual(max(counts[1:]), limit, counts)

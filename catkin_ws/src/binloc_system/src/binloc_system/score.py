@@ -36,8 +36,8 @@ def describe(s, entropy=None, resolved=None):
     return line
 
 
-def hypotheses_sides(posterior):
-    """The total weight of the posterior's hypotheses in front of (x >= 0) and behind the head."""
-    front = sum(h.weight for h in posterior.hypotheses if h.mean[0] >= 0.0)
-    back = sum(h.weight for h in posterior.hypotheses if h.mean[0] < 0.0)
+def hypotheses_sides(track):
+    """The total weight of a track's hypotheses in front of (x >= 0) and behind the head."""
+    front = sum(h.weight for h in track.hypotheses if h.mean[0] >= 0.0)
+    back = sum(h.weight for h in track.hypotheses if h.mean[0] < 0.0)
     return front, back

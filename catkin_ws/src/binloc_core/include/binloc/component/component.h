@@ -35,7 +35,7 @@ namespace component {
 
 struct LocalizeGoal {
   char strategy[kNameSize] = {0};  // empty: keep the current strategy
-  double entropy_threshold = 0.0;  // nats (a differential entropy: any finite value)
+  double entropy_threshold = 0.0;  // nats (a differential entropy: any finite value); success: goalEntropy() below it
   double timeout = 0.0;            // s, 0: none
 };
 
@@ -44,7 +44,7 @@ struct ActivityEvent {
   std::uint32_t instance = 0;
   ActivityEnd end = ActivityEnd::none;
   Exception exception;
-  PosteriorPort estimate;
+  PosteriorPort estimate;  // the newest posterior when it ended, every track
 };
 
 struct ComponentOptions {

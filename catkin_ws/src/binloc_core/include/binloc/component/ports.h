@@ -46,9 +46,16 @@ struct HypothesisValue {
   double cov[4] = {0.0, 0.0, 0.0, 0.0};  // row-major
 };
 
-/// Stage 2 output for one filter step (binloc_msgs/Posterior), with the head pose it refers to.
-struct PosteriorPort {
-  PortHeader header;
+constexpr std::size_t kMaxTracks = 4;
+/// The id of the one track the filter makes until several sources are tracked (issue 16). Ids
+/// start at 1, so that 0 never names a track; a filter reset starts this track over under the
+/// same id (the bag migration rule gives the old single-source posteriors this id too).
+constexpr std::uint32_t kSingleTrackId = 1;
+
+/// One tracked source (binloc_msgs/Track): the posterior mixture over its position in the head
+/// frame and what the moment-matched Gaussian says.
+struct TrackValue {
+  std::uint32_t id = 0;  // stable over the track's life
   bool initialised = false;
   std::size_t count = 0;
   std::array<HypothesisValue, kMaxHypotheses> hypotheses{};  // heaviest first
@@ -57,13 +64,26 @@ struct PosteriorPort {
   double entropy = 0.0, azimuth = 0.0, range = 0.0;
   std::size_t most_probable = 0;
   bool front_back_resolved = false;
-  Pose2 head_in_odom;  // head pose at the window time
-  FilterHealth filter_health;  // the filter's numerical faults so far (not part of the message)
 };
 
-/// Whether every number of `port` that is published (hypotheses, moment-matched mean and
-/// covariance, entropy, azimuth, range, head pose) is finite.
+/// Stage 2 output for one filter step (binloc_msgs/Posterior): the tracks, with the head pose
+/// they refer to.
+struct PosteriorPort {
+  PortHeader header;
+  Pose2 head_in_odom;          // head pose at the window time
+  FilterHealth filter_health;  // the filter's numerical faults so far (not part of the message)
+  std::size_t track_count = 0;
+  std::array<TrackValue, kMaxTracks> tracks{};
+};
+
+/// Whether every number of `port` that is published (each track's hypotheses, moment-matched
+/// mean and covariance, entropy, azimuth, range; the head pose) is finite.
 bool allFinite(const PosteriorPort& port);
+
+/// The Localize goal's measure of `port`: the largest entropy of its tracks (nats), +inf when it
+/// has no track or a track is not initialised. A goal succeeds when every track is certain,
+/// i.e. when this falls below its threshold.
+double goalEntropy(const PosteriorPort& port);
 
 /// Stage 3 output (the base twist for /cmd_vel and the neck velocity for neck/command).
 struct CommandPort {
