@@ -4,7 +4,7 @@ level) or the Posterior of tracks with the filter's one track (id 1) that rosbag
 (binloc_msgs/migration_rules/Posterior_tracks.bmr). Run it on a bag before and after migrating:
 the two outputs must be equal.
 
-  python3 -m binloc_system.posterior_migration BAG [BAG ...]   # one JSON object per bag
+  python3 -m binloc_system.posterior_migration BAG [BAG ...]   # {bag's file name: summary}
 
 Each object holds the count of posteriors, the SHA-256 of their serialised source (every byte
 after the header in the old format; after the header, the track count and the id in the new
@@ -12,6 +12,7 @@ one: the same bytes, because a Track keeps the old fields in their order) and th
 of a few of them (the first, the first initialised one, the middle one and the last)."""
 import hashlib
 import json
+import os
 import struct
 import sys
 
@@ -70,7 +71,7 @@ def main(argv):
     if not argv:
         sys.stderr.write(__doc__)
         return 2
-    json.dump({path: summary(path) for path in argv}, sys.stdout, indent=1, sort_keys=True)
+    json.dump({os.path.basename(path): summary(path) for path in argv}, sys.stdout, indent=1, sort_keys=True)
     sys.stdout.write('\n')
     return 0
 
