@@ -21,7 +21,7 @@ target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen fftw3 mysofa sndfile sample
 
 file(GLOB CAN_SOURCES CONFIGURE_DEPENDS ${WS}/binloc_drivers/src/can/bus/*.cpp ${WS}/binloc_drivers/src/can/canopen/*.cpp)
 add_library(fuzz_can STATIC ${CAN_SOURCES})
-target_include_directories(fuzz_can PUBLIC ${WS}/binloc_drivers/include)
+target_include_directories(fuzz_can PUBLIC ${WS}/binloc_drivers/include ${WS}/binloc_core/include)  # binloc/rt/angles.h
 target_link_libraries(fuzz_can PUBLIC Threads::Threads)
 
 foreach(harness wav trajectory_csv yaml_params sofa audio_chunks)
