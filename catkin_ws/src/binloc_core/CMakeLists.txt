@@ -17,7 +17,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 
 # The ROS-free library is one small library per module (src/<module>/ builds binloc_<module>),
 # in dependency order; the ROS shell (ros/) and the CLIs (tools/) only translate.
-set(BINLOC_MODULES common io hrtf likelihood render filter control replay sim component)
+set(BINLOC_MODULES common io hrtf likelihood render filter control pipeline replay sim component)
 # Exported to other packages: every module's library.
 list(TRANSFORM BINLOC_MODULES PREPEND binloc_ OUTPUT_VARIABLE BINLOC_CORE_LIBRARIES)
 

@@ -11,7 +11,7 @@ add_library(binloc_component
   periodic.cpp
   ports.cpp
   pose_history.cpp)
-target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter
+target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter binloc_pipeline
   binloc_control Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)

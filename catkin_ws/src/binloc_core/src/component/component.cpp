@@ -216,7 +216,6 @@ void Component::runFilterStep(std::int64_t release_ns) {
   lik.header.audio_arrival_ns = newest_arrival_ns_;
   lik.header.release_ns = release_ns;
   likelihood_.publish();
-  const LikelihoodPort& published = likelihood_.lastPublished();
 
   Pose2 head;
   head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, head);
@@ -227,15 +226,10 @@ void Component::runFilterStep(std::int64_t release_ns) {
     last_exception_ = last_tf_miss_;
     return;
   }
-  const Pose2 motion = have_previous_window_ ? Pose2::between(previous_head_, head) : Pose2::identity();
-  const double dt = have_previous_window_ ? t - previous_window_time_ : 0.0;
   PosteriorPort& post = posterior_.back();
-  pipeline_->filter(motion, dt, published, post);
+  pipeline_->filter(t, head, post);
   post.head_in_odom = head;
   filter_health_ = post.filter_health;
-  have_previous_window_ = true;
-  previous_window_time_ = t;
-  previous_head_ = head;
   if (!allFinite(post)) {
     // The last resort behind the filter's own checks: never publish it, start the filter over.
     ++posterior_rejections_;
@@ -288,7 +282,6 @@ void Component::drainRequests() {
         break;
       case Request::reset:
         pipeline_->resetFilter();
-        have_previous_window_ = false;
         break;
       case Request::attributes:
         if (std::strcmp(r.attrs.strategy, attrs_.strategy) != 0) pipeline_->selectStrategy(r.attrs.strategy);

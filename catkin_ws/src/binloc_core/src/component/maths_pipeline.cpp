@@ -11,11 +11,9 @@ namespace component {
 MathsPipeline::MathsPipeline(const MathsConfig& config)
     : config_(config),
       hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
-      estimator_(std::make_unique<AzimuthEstimator>(hrtf_, config.sample_rate, config.likelihood)),
-      filter_(config.filter),
-      controller_(config.control),
-      azimuth_(hrtf_.size()),
-      log_likelihood_(hrtf_.size()) {
+      chain_(hrtf_, config.likelihood, config.filter),
+      filter_(chain_.filter()),
+      controller_(config.control) {
   if (hrtf_.size() > kMaxAzimuths) {
     throw std::invalid_argument("azimuth grid of " + std::to_string(hrtf_.size()) + " points exceeds the port's " +
                                 std::to_string(kMaxAzimuths) + "; use a coarser grid_step_deg");
@@ -36,7 +34,7 @@ std::vector<std::string> MathsPipeline::strategies() const {
 }
 
 void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
-  const WindowResult& r = estimator_->process(interleaved, estimator_->windowFrames());
+  const WindowResult& r = chain_.analyse(interleaved);
   out.count = r.azimuth.size();
   std::copy(r.azimuth.begin(), r.azimuth.end(), out.azimuth.begin());
   std::copy(r.log_likelihood.begin(), r.log_likelihood.end(), out.log_likelihood.begin());
@@ -51,14 +49,8 @@ void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
   out.noise_variance = r.noise_variance;
 }
 
-void MathsPipeline::filter(const Pose2& head_motion, double dt, const LikelihoodPort& likelihood, PosteriorPort& out) {
-  if (dt > 0.0) filter_.predict(head_motion, dt);
-  if (likelihood.active) {
-    std::copy_n(likelihood.azimuth.begin(), likelihood.count, azimuth_.begin());
-    std::copy_n(likelihood.log_likelihood.begin(), likelihood.count, log_likelihood_.begin());
-    approximateLikelihood(azimuth_, log_likelihood_, config_.filter.likelihood, mixture_);
-    filter_.update(mixture_);
-  }
+void MathsPipeline::filter(double t, const Pose2& head_in_odom, PosteriorPort& out) {
+  chain_.assimilate(t, head_in_odom);
 
   const Mixture& h = filter_.hypotheses();
   out.filter_health = filter_.health();

@@ -1,7 +1,7 @@
 # replay: stage 1 + stage 2 offline over a recording and the head's trajectory, and the
 # binloc_replay CLI (design.md section 6).
 add_library(binloc_replay trajectory.cpp offline_pipeline.cpp)
-target_link_libraries(binloc_replay PUBLIC binloc_filter binloc_likelihood binloc_hrtf binloc_common
+target_link_libraries(binloc_replay PUBLIC binloc_pipeline binloc_filter binloc_likelihood binloc_hrtf binloc_common
   binloc_control PRIVATE binloc_io)
 
 # The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).

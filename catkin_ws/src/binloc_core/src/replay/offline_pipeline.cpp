@@ -1,7 +1,5 @@
 #include "binloc/replay/offline_pipeline.h"
 
-#include <algorithm>
-#include <cmath>
 #include <ostream>
 #include <stdexcept>
 
@@ -29,9 +27,7 @@ PipelineParams pipelineParamsFromYaml(const std::string& path) {
 }
 
 OfflinePipeline::OfflinePipeline(const HrtfSet& hrtf, const PipelineParams& params)
-    : estimator_(hrtf, hrtf.sampleRate(), params.likelihood),
-      filter_(params.filter),
-      step_period_(static_cast<double>(estimator_.windowFrames()) / hrtf.sampleRate()) {}
+    : chain_(hrtf, params.likelihood, params.filter) {}
 
 void OfflinePipeline::addPose(double t, const Pose2& head_in_world) { trajectory_.append(t, head_in_world); }
 
@@ -50,30 +46,20 @@ size_t OfflinePipeline::process(std::vector<EstimateRow>& rows) {
   size_t done = 0;
   const size_t w = windowFrames();
   while (audio_.size() - audio_offset_ >= 2 * w) {
-    const double t = stepTime(next_window_);
+    const double t = stepTime(chain_.windows());
     if (!trajectory_.covers(t)) break;  // wait for the pose
     const Pose2 pose = trajectory_.at(t);
-    const float* window = audio_.data() + audio_offset_;
-    const WindowResult& result = estimator_.process(window, w);
-    if (!result.valid) {  // rare: telling why costs one pass over the refused window only
-      const bool finite = std::all_of(window, window + 2 * w, [](float x) { return std::isfinite(x); });
-      ++(finite ? refused_.silent : refused_.nonfinite);
-    }
+    const WindowResult& result = chain_.step(audio_.data() + audio_offset_, t, pose);
     audio_offset_ += 2 * w;
-
-    if (next_window_ > 0) filter_.predict(Pose2::between(previous_pose_, pose), step_period_);
-    if (result.active) filter_.update(approximateLikelihood(result.azimuth, result.log_likelihood, filter_.params().likelihood));
-    previous_pose_ = pose;
-    ++next_window_;
 
     EstimateRow row;
     row.t = t;
     row.active = result.active;
-    row.initialised = filter_.initialised();
+    row.initialised = chain_.initialised();
     if (row.initialised) {
-      row.head = filter_.momentMatched();
-      row.entropy = filter_.entropy();
-      row.hypotheses = static_cast<int>(filter_.hypotheses().size());
+      row.head = chain_.estimate();
+      row.entropy = chain_.entropy();
+      row.hypotheses = static_cast<int>(chain_.hypotheses().size());
       row.world = pose.transform(row.head.mean);
     }
     rows.push_back(row);

@@ -1,7 +1,7 @@
 # sim: the closed-loop offline simulator (renderer -> stage 1 -> filter -> controller ->
 # neck and base kinematics) and its CLI binloc_sim (design.md section 6).
 add_library(binloc_sim scenario.cpp kinematics.cpp simulator.cpp)
-target_link_libraries(binloc_sim PUBLIC binloc_render binloc_likelihood binloc_filter binloc_control binloc_hrtf
+target_link_libraries(binloc_sim PUBLIC binloc_pipeline binloc_render binloc_likelihood binloc_filter binloc_control binloc_hrtf
   binloc_io binloc_common Eigen3::Eigen)
 
 add_executable(binloc_sim_cli ${PROJECT_SOURCE_DIR}/tools/binloc_sim/main.cpp)

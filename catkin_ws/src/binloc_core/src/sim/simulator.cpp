@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "binloc/filter/likelihood_mixture.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
 
@@ -82,30 +81,31 @@ Simulator::Simulator(const Scenario& scenario, const std::string& strategy, uint
       rng_(derivedSeed(seed, 0)),
       source_world_(sourcePosition(scenario, rng_)),
       hrtf_(HrtfSet::load(scenario.hrtf_path, scenario.hrtf_grid_step_deg, scenario.sample_rate)),
-      filter_(scenario.filter),
+      chain_(hrtf_, scenario.likelihood, scenario.filter),
       controller_(withStrategy(scenario.controller, strategy)),
       neck_(scenario.initial_neck, scenario.kinematics.neck_time_constant_s, scenario.controller.limits),
       base_(scenario.initial_base, scenario.kinematics, rng_) {
-  estimator_ = std::make_unique<AzimuthEstimator>(hrtf_, scenario.sample_rate, scenario.likelihood);
   RendererParams rp;
   rp.snr_db = scenario.snr_db;
   rp.noise_seed = derivedSeed(seed, 2);
   renderer_ = std::make_unique<BinauralRenderer>(
       hrtf_, scenario.sample_rate, makeSignal(scenario.signal, scenario.sample_rate, derivedSeed(seed, 1)), rp);
-  filter_period_ = estimator_->windowFrames() / scenario.sample_rate;
+  filter_period_ = chain_.windowPeriod();
   control_every_ = static_cast<int>(std::lround(scenario.controller.period / filter_period_));
   if (control_every_ < 1 || std::abs(control_every_ * filter_period_ - scenario.controller.period) > 1e-3)
     throw std::invalid_argument("controller.period (" + std::to_string(scenario.controller.period) +
                                 " s) must be a multiple of the likelihood window (" + std::to_string(filter_period_) +
                                 " s)");
-  audio_.resize(2 * estimator_->windowFrames());
+  audio_.resize(2 * chain_.windowFrames());
 }
 
 Summary Simulator::run(const StepCallback& on_step) {
   const auto t0 = std::chrono::steady_clock::now();
-  const size_t frames = estimator_->windowFrames();
+  const size_t frames = chain_.windowFrames();
   const int steps = static_cast<int>(std::floor(scenario_.duration_s / filter_period_ + 1e-9));
-  constexpr int kSubsteps = 5;  // kinematics integration within a window
+  // Kinematics integration within a window; an even count, so that the window's centre, where
+  // the chain takes the head pose, is a substep boundary.
+  constexpr int kSubsteps = 6;
 
   Summary sum;
   sum.scenario = scenario_.name;
@@ -122,36 +122,38 @@ Summary Simulator::run(const StepCallback& on_step) {
   double last_bad = 0.0;
   for (int k = 0; k < steps; ++k) {
     const Pose2 head0 = headOf(base_.pose(), neck_.angle());
-    const Pose2 odom0 = headOf(base_.odometry(), neck_.angle());  // neck encoder: exact
+    Pose2 head_centre, odom_centre;
+    double neck_centre = 0.0;
     for (int i = 0; i < kSubsteps; ++i) {
       neck_.step(command.neck_velocity, filter_period_ / kSubsteps);
       base_.step(command, filter_period_ / kSubsteps);
+      if (2 * (i + 1) == kSubsteps) {
+        neck_centre = neck_.angle();
+        head_centre = headOf(base_.pose(), neck_centre);
+        odom_centre = headOf(base_.odometry(), neck_centre);  // neck encoder: exact
+      }
     }
     const Pose2 head1 = headOf(base_.pose(), neck_.angle());
-    const Pose2 odom1 = headOf(base_.odometry(), neck_.angle());
 
     renderer_->render(head0.inverseTransform(source_world_), head1.inverseTransform(source_world_), audio_.data(),
                       frames);
-    const WindowResult& w = estimator_->process(audio_.data(), frames);
-    filter_.predict(Pose2::between(odom0, odom1), filter_period_);
-    if (w.active) {
-      approximateLikelihood(w.azimuth, w.log_likelihood, scenario_.filter.likelihood, mixture_);
-      filter_.update(mixture_);
-    }
-    if ((k + 1) % control_every_ == 0) command = controller_.step(filter_.hypotheses(), neck_.angle());
+    rec.t = (k + 0.5) * filter_period_;
+    const WindowResult& w = chain_.step(audio_.data(), rec.t, odom_centre);
+    if ((k + 1) % control_every_ == 0) command = controller_.step(chain_.hypotheses(), neck_.angle());
 
-    rec.t = (k + 1) * filter_period_;
-    rec.head = head1;
-    rec.neck = neck_.angle();
-    rec.source_in_head = head1.inverseTransform(source_world_);
+    // The posterior is in the head frame of the window's centre: the truth it is scored
+    // against is taken there too.
+    rec.head = head_centre;
+    rec.neck = neck_centre;
+    rec.source_in_head = head_centre.inverseTransform(source_world_);
     rec.active = w.active;
-    rec.initialised = filter_.initialised();
+    rec.initialised = chain_.initialised();
     rec.command = command;
-    rec.hypotheses = static_cast<int>(filter_.hypotheses().size());
+    rec.hypotheses = static_cast<int>(chain_.hypotheses().size());
     if (rec.initialised) {
-      rec.estimate = filter_.momentMatched();
-      rec.entropy = filter_.entropy();
-      rec.estimate_world = head1.transform(rec.estimate.mean);
+      rec.estimate = chain_.estimate();
+      rec.entropy = chain_.entropy();
+      rec.estimate_world = head_centre.transform(rec.estimate.mean);
       const double est_az = std::atan2(rec.estimate.mean.y(), rec.estimate.mean.x());
       const double true_az = std::atan2(rec.source_in_head.y(), rec.source_in_head.x());
       rec.azimuth_error = std::abs(angleDiff(est_az, true_az));
@@ -162,7 +164,7 @@ Summary Simulator::run(const StepCallback& on_step) {
       rec.front_back_correct = false;
     }
     if (!(rec.azimuth_error < deg2rad(5.0))) last_bad = rec.t;
-    if (on_step) on_step(rec, filter_);
+    if (on_step) on_step(rec, chain_.filter());
   }
 
   sum.steps = steps;

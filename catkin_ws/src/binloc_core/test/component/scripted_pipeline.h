@@ -1,6 +1,6 @@
 #pragma once
 // A pipeline whose maths is scripted, so that the component's logic (codels, exceptions, the
-// head motion it passes on) is tested exactly and fast. Its calls are recorded in a Script.
+// head poses it passes on) is tested exactly and fast. Its calls are recorded in a Script.
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -14,8 +14,8 @@ namespace component {
 
 struct Script {
   double entropy_start = 3.0, entropy_step = 0.1;  // entropy of filter step k: start - step k
-  std::vector<Pose2> motions;                      // head motions the filter was given
-  std::vector<double> dts;
+  std::vector<Pose2> heads;                        // head poses the filter was given
+  std::vector<double> times;                       // and their window times
   std::vector<int> nan_posterior_at;               // filter steps (1-based) whose entropy is NaN
   int estimates = 0, filter_resets = 0, control_resets = 0, controls = 0;
   std::string strategy;
@@ -47,18 +47,18 @@ class ScriptedPipeline : public Pipeline {
     out.valid = finite && !silent;
     out.active = out.valid;
   }
-  void filter(const Pose2& head_motion, double dt, const LikelihoodPort&, PosteriorPort& out) override {
-    s_.motions.push_back(head_motion);
-    s_.dts.push_back(dt);
+  void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) override {
+    s_.heads.push_back(head_in_odom);
+    s_.times.push_back(t);
     out.initialised = true;
-    out.entropy = s_.entropy_start - s_.entropy_step * static_cast<double>(s_.motions.size());
+    out.entropy = s_.entropy_start - s_.entropy_step * static_cast<double>(s_.heads.size());
     out.count = 1;
     out.hypotheses[0].weight = 1.0;
     out.mean[0] = 1.0;
     out.mean[1] = 0.0;
     // A scripted numerical blow-up at the filter steps listed.
     for (int k : s_.nan_posterior_at)
-      if (k == static_cast<int>(s_.motions.size())) out.entropy = std::numeric_limits<double>::quiet_NaN();
+      if (k == static_cast<int>(s_.heads.size())) out.entropy = std::numeric_limits<double>::quiet_NaN();
   }
   void resetFilter() override { ++s_.filter_resets; }
   void selectStrategy(const char* name) override { s_.strategy = name; }

@@ -99,7 +99,7 @@ TEST_F(ComponentTest, NonFinitePosesAndNeckAnglesAreIgnored) {
   EXPECT_TRUE(component->statePort().front().head_pose_known);
   EXPECT_GE(script.controls, 2);
   EXPECT_EQ(script.last_neck_angle, 0.25) << "the controller got the last finite neck angle";
-  for (const Pose2& m : script.motions) EXPECT_TRUE(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.yaw));
+  for (const Pose2& m : script.heads) EXPECT_TRUE(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.yaw));
   // The angle is ignored, not the drive's fault state that came with it.
   component->setNeck(std::nan(""), true, "EMCY 0x8611 following error");
   cycle();

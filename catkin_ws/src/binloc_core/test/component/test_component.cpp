@@ -1,5 +1,5 @@
 // The component's logic on a scripted pipeline and a scripted clock: the Localize activity's
-// codels, every named exception, preemption, cancel, reset, attributes, and the head motion
+// codels, every named exception, preemption, cancel, reset, attributes, and the head pose
 // handed to the filter.
 #include <gtest/gtest.h>
 
@@ -51,19 +51,18 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   EXPECT_STREQ(s.tasks[1].name, "control");
 }
 
-TEST_F(ComponentTest, TheFilterIsGivenTheHeadMotionBetweenTheWindowTimes) {
+TEST_F(ComponentTest, TheFilterIsGivenTheHeadPoseAtEachWindowCentre) {
   for (int i = 0; i < 6; ++i) cycle();
-  ASSERT_EQ(script.motions.size(), 6u);
-  EXPECT_EQ(script.dts[0], 0.0);  // the first window has no predecessor
-  for (std::size_t k = 1; k < script.motions.size(); ++k) {
-    EXPECT_NEAR(script.dts[k], 0.05, 1e-12);
+  ASSERT_EQ(script.heads.size(), 6u);
+  for (std::size_t k = 0; k < script.heads.size(); ++k) {
     // Window k holds samples 50 k .. 50 k + 49; its centre sample is 50 k + 25.
-    const double t1 = 0.05 * static_cast<double>(k) + 0.025;
-    const Pose2 expected = Pose2::between(head(t1 - 0.05), head(t1));
-    // Poses are interpolated linearly between 10 ms samples of a curved path: 1e-4 close.
-    EXPECT_NEAR(script.motions[k].x, expected.x, 1e-4);
-    EXPECT_NEAR(script.motions[k].y, expected.y, 1e-4);
-    EXPECT_NEAR(script.motions[k].yaw, expected.yaw, 1e-9);
+    const double t = 0.05 * static_cast<double>(k) + 0.025;
+    EXPECT_NEAR(script.times[k], t, 1e-12);
+    // Poses are interpolated linearly between 10 ms samples of a curved path: 1e-4 close; the
+    // yaw, linear in t, exactly so.
+    EXPECT_NEAR(script.heads[k].x, head(t).x, 1e-4);
+    EXPECT_NEAR(script.heads[k].y, head(t).y, 1e-4);
+    EXPECT_NEAR(script.heads[k].yaw, head(t).yaw, 1e-12);
   }
   // Each window was the newest one: its first sample is index 50 k (encoded in the samples).
   LikelihoodPort& lik = const_cast<LikelihoodPort&>(component->likelihoodPort().lastPublished());
@@ -123,7 +122,7 @@ TEST_F(ComponentTest, AnUnknownHeadPoseRaisesNoTf) {
   ASSERT_TRUE(runUntilEvent(event, 10));
   EXPECT_EQ(event.exception.code, ExceptionCode::e_no_tf);
   EXPECT_NE(std::string(event.exception.detail).find("no odom -> head pose"), std::string::npos);
-  EXPECT_TRUE(script.motions.empty());  // no filter step without the head pose
+  EXPECT_TRUE(script.heads.empty());  // no filter step without the head pose
 }
 
 TEST_F(ComponentTest, ANeckFaultRaisesNeckFault) {
@@ -207,13 +206,13 @@ TEST_F(ComponentTest, CancelInterruptsAndStopsTheMotion) {
   EXPECT_EQ(component->commandPort().front().base_vx, 0.0);
 }
 
-TEST_F(ComponentTest, ResetForgetsThePosteriorAndThePreviousWindow) {
+TEST_F(ComponentTest, ResetForgetsThePosteriorBeforeTheNextWindow) {
   for (int i = 0; i < 3; ++i) cycle();
   component->reset();
+  EXPECT_EQ(script.filter_resets, 0);  // a request, served by the filter task
   cycle();
   EXPECT_EQ(script.filter_resets, 1);
-  ASSERT_EQ(script.dts.size(), 4u);
-  EXPECT_EQ(script.dts[3], 0.0);  // first step after the reset: no prediction
+  EXPECT_EQ(script.heads.size(), 4u);  // and the filter goes on with the next window
 }
 
 TEST_F(ComponentTest, AttributesAreValidatedThenReachTheTasks) {
@@ -265,7 +264,7 @@ TEST_F(ComponentTest, TheFilterReleasesLockOntoTheChunkArrivals) {
   }
   // phase_margin (2 ms) after an arrival, within the 0.25 ms dead band.
   EXPECT_NEAR(static_cast<double>(lateness), 2e6, 0.3e6);
-  EXPECT_GT(script.motions.size(), 70u);  // the filter kept running while the grid moved
+  EXPECT_GT(script.heads.size(), 70u);  // the filter kept running while the grid moved
 }
 
 TEST_F(ComponentTest, AnOverdueChunkIsAwaitedForAtMostTheGrace) {

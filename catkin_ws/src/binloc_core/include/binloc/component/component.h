@@ -1,8 +1,9 @@
 #pragma once
 // The binloc component (GenoM3 style, ROS-free): two periodic tasks on one real-time thread,
 //   filter  (20 Hz): takes the audio and head poses handed in by the ROS callbacks, runs stage 1
-//                    on the newest window, predicts stage 2 by the head motion between the
-//                    window times and updates it; writes the likelihood and posterior ports;
+//                    on the newest window, hands stage 2 the head pose at the window's time
+//                    (the chain of stages predicts and updates); writes the likelihood and
+//                    posterior ports;
 //   control (10 Hz): runs the Localize activity's codels; its exec codel runs stage 3 and
 //                    writes the command port;
 // services (called from any non-real-time thread; bounded, lock-free hand-off to the tasks):
@@ -150,9 +151,6 @@ class Component : private ActivityCodels {
   AudioAccumulator audio_;
   PoseHistory poses_;
   std::vector<float> window_;
-  bool have_previous_window_ = false;
-  double previous_window_time_ = 0.0;
-  Pose2 previous_head_;
   std::int64_t newest_arrival_ns_ = 0, newest_chunk_period_ns_ = 0;
   std::int64_t last_audio_ns_ = 0;
   std::uint64_t windows_ = 0, filter_steps_ = 0, tf_misses_ = 0, late_chunk_waits_ = 0;

@@ -1,9 +1,8 @@
 #pragma once
-// The component's pipeline made of the library's stages: AzimuthEstimator (stage 1),
-// GmSrUkf (stage 2) and Controller (stage 3). It only moves values between their types and the
-// ports; no maths of its own. Storage is reserved at construction (grid-sized vectors,
-// fixed-capacity likelihood mixture), so that the periodic path does not allocate.
-#include <memory>
+// The component's pipeline made of the library's stages: the chain of stages 1 and 2 that the
+// replay and the simulator run too (StageChain) and the Controller (stage 3). It only moves
+// values between their types and the ports; no maths of its own. Storage is reserved at
+// construction, so that the periodic path does not allocate.
 #include <string>
 #include <vector>
 
@@ -12,10 +11,9 @@
 #include "binloc/control/controller_params.h"
 #include "binloc/filter/filter_params.h"
 #include "binloc/filter/gm_sr_ukf.h"
-#include "binloc/filter/likelihood_mixture.h"
 #include "binloc/hrtf/hrtf_set.h"
-#include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/params.h"
+#include "binloc/pipeline/stage_chain.h"
 
 namespace binloc {
 namespace component {
@@ -38,12 +36,12 @@ class MathsPipeline : public Pipeline {
   explicit MathsPipeline(const MathsConfig& config);
 
   double sampleRate() const override { return config_.sample_rate; }
-  std::size_t windowFrames() const override { return estimator_->windowFrames(); }
+  std::size_t windowFrames() const override { return chain_.windowFrames(); }
   std::vector<std::string> strategies() const override;
 
   void estimate(const float* interleaved, LikelihoodPort& out) override;
-  void filter(const Pose2& head_motion, double dt, const LikelihoodPort& likelihood, PosteriorPort& out) override;
-  void resetFilter() override { filter_.reset(); }
+  void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) override;
+  void resetFilter() override { chain_.reset(); }
   void selectStrategy(const char* name) override { controller_.setStrategy(name); }
   void control(double neck_angle, CommandPort& out) override;
   void resetControl() override { controller_.reset(); }
@@ -53,11 +51,9 @@ class MathsPipeline : public Pipeline {
  private:
   MathsConfig config_;
   HrtfSet hrtf_;
-  std::unique_ptr<AzimuthEstimator> estimator_;
-  GmSrUkf filter_;
+  StageChain chain_;
+  const GmSrUkf& filter_;  // the chain's, read by the posterior port and by stage 3
   Controller controller_;
-  std::vector<double> azimuth_, log_likelihood_;  // the window's grid, for approximateLikelihood
-  LikelihoodMixture mixture_;
   std::array<int, kMaxHypotheses> order_{};
 };
 

@@ -25,12 +25,12 @@ class Pipeline {
 
   /// Stage 1 on one window of interleaved stereo frames; fills `out` except its header.
   virtual void estimate(const float* interleaved, LikelihoodPort& out) = 0;
-  /// Stage 2: predicts by the head motion since the previous window (in the previous head
-  /// frame) over dt seconds, then updates with `likelihood` when it is active; fills `out`
-  /// except its header and head pose.
-  virtual void filter(const Pose2& head_motion, double dt, const LikelihoodPort& likelihood,
-                      PosteriorPort& out) = 0;
-  /// Forgets the posterior (it self-initialises again).
+  /// Stage 2 for the window last estimated, whose centre is at time t (s), with the head at
+  /// `head_in_odom` then: predicts by the head motion since the previous filtered window, then
+  /// updates when stage 1 heard the source (the chain's rule, binloc/pipeline/stage_chain.h);
+  /// fills `out` except its header and head pose. A window without a head pose is not filtered.
+  virtual void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) = 0;
+  /// Forgets the posterior and the previous window (it self-initialises again).
   virtual void resetFilter() = 0;
 
   /// Selects a strategy by name (one of strategies()).

@@ -5,8 +5,8 @@
 //
 // Timing: audio sample 0 is t = 0. Window k holds frames [k W, (k + 1) W) (W = window_s at the
 // HRTF rate, consecutive windows), and its filter step is at the window's centre, where the
-// head pose is interpolated: predict by the head motion since the previous step, then update
-// with the window's likelihood when stage 1 finds the source active (predict only otherwise).
+// head pose is interpolated and handed to the robot's chain of stages (binloc/pipeline/
+// stage_chain.h says when it predicts and updates).
 #include <cstddef>
 #include <memory>
 #include <string>
@@ -17,8 +17,8 @@
 #include "binloc/filter/filter_params.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/hrtf/hrtf_set.h"
-#include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/params.h"
+#include "binloc/pipeline/stage_chain.h"
 #include "binloc/replay/trajectory.h"
 
 namespace binloc {
@@ -48,12 +48,6 @@ struct EstimateRow {
   Eigen::Vector2d world = Eigen::Vector2d::Zero();  ///< head.mean in the world frame
 };
 
-/// Windows stage 1 refused (WindowResult::valid false): the filter only predicted through them.
-struct RefusedWindows {
-  size_t nonfinite = 0;  ///< holding a NaN or Inf sample
-  size_t silent = 0;     ///< digital silence (all samples zero)
-};
-
 class OfflinePipeline {
  public:
   /// The audio must be at hrtf.sampleRate(). Throws std::invalid_argument on bad parameters.
@@ -67,27 +61,22 @@ class OfflinePipeline {
   /// appending one row each to `rows`; returns how many.
   size_t process(std::vector<EstimateRow>& rows);
 
-  double stepPeriod() const { return step_period_; }
-  size_t windowFrames() const { return estimator_.windowFrames(); }
+  double stepPeriod() const { return chain_.windowPeriod(); }
+  size_t windowFrames() const { return chain_.windowFrames(); }
   /// Time of the filter step of window k.
-  double stepTime(size_t k) const { return (static_cast<double>(k) + 0.5) * step_period_; }
+  double stepTime(size_t k) const { return (static_cast<double>(k) + 0.5) * stepPeriod(); }
   /// Complete windows waiting for a pose.
   size_t pendingWindows() const;
-  const GmSrUkf& filter() const { return filter_; }
+  const GmSrUkf& filter() const { return chain_.filter(); }
   /// Windows processed so far, and those of them stage 1 refused.
-  size_t windows() const { return next_window_; }
-  const RefusedWindows& refusedWindows() const { return refused_; }
+  size_t windows() const { return chain_.windows(); }
+  const RefusedWindows& refusedWindows() const { return chain_.refusedWindows(); }
 
  private:
-  AzimuthEstimator estimator_;
-  GmSrUkf filter_;
+  StageChain chain_;
   Trajectory trajectory_;
-  double step_period_;
   std::vector<float> audio_;  // not yet processed, interleaved stereo
   size_t audio_offset_ = 0;   // first unprocessed sample in audio_
-  size_t next_window_ = 0;
-  RefusedWindows refused_;
-  Pose2 previous_pose_;
 };
 
 /// EST.csv (design.md section 6): the exact header line (without newline), and one row with

@@ -2,8 +2,9 @@
 // The closed-loop offline simulator (design.md section 6): the same library as the robot, faster
 // than real time. Per filter step (one stage-1 window, 50 ms):
 //   kinematics over the window (neck drive, base, odometry) under the command in force ->
-//   renderer (the source heard by the true, moving head) -> stage 1 (likelihood, activity) ->
-//   stage 2 (predict with the odometry's head motion; update when active) ->
+//   renderer (the source heard by the true, moving head) -> the robot's chain of stages
+//   (binloc/pipeline/stage_chain.h: stage 1, then stage 2 predicted to the odometry's head pose
+//   at the window's centre and updated when active) ->
 //   every controller.period: stage 3 on the posterior and the neck encoder -> new command.
 // All randomness (source draw, signal, sensor noise, actuation and odometry noise) derives from
 // one seed.
@@ -19,7 +20,7 @@
 #include "binloc/control/controller.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/hrtf/hrtf_set.h"
-#include "binloc/likelihood/azimuth_estimator.h"
+#include "binloc/pipeline/stage_chain.h"
 #include "binloc/render/binaural_renderer.h"
 #include "binloc/sim/kinematics.h"
 #include "binloc/sim/scenario.h"
@@ -28,10 +29,11 @@ namespace binloc {
 
 /// One filter step: truth, posterior and command.
 struct StepRecord {
-  double t = 0.0;                  ///< s, end of the window
-  Pose2 head;                      ///< true head pose, world
-  double neck = 0.0;               ///< rad
-  Eigen::Vector2d source_in_head;  ///< truth
+  /// s, the window's centre: the filter step's time, whose head frame the posterior is in
+  double t = 0.0;
+  Pose2 head;                      ///< true head pose at t, world
+  double neck = 0.0;               ///< rad, at t
+  Eigen::Vector2d source_in_head;  ///< truth at t
   bool active = false;             ///< stage 1 declared the window active
   bool initialised = false;        ///< the filter has a posterior
   Gaussian2 estimate;              ///< moment-matched posterior, head frame
@@ -85,16 +87,14 @@ class Simulator {
   std::mt19937_64 rng_;  // source draw, then actuation and odometry noise
   Eigen::Vector2d source_world_;
   HrtfSet hrtf_;
-  std::unique_ptr<AzimuthEstimator> estimator_;
+  StageChain chain_;
   std::unique_ptr<BinauralRenderer> renderer_;
-  GmSrUkf filter_;
   Controller controller_;
   NeckDrive neck_;
   MobileBase base_;
   double filter_period_ = 0.0;
   int control_every_ = 1;
   std::vector<float> audio_;
-  LikelihoodMixture mixture_;
 };
 
 }  // namespace binloc
