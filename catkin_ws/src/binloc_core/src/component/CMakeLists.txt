@@ -32,4 +32,7 @@ if(CATKIN_ENABLE_TESTING)
   # The component with the real stages on rendered audio holding NaN, Inf and silence.
   catkin_add_gtest(test_component_rendered ${component_test_dir}/test_bad_numbers_rendered.cpp)
   target_link_libraries(test_component_rendered binloc_component binloc_render gtest_main)
+  # The component, the replay and the simulator's chain of stages agree window by window.
+  catkin_add_gtest(test_front_ends_agree ${PROJECT_SOURCE_DIR}/test/pipeline/test_front_ends_agree.cpp)
+  target_link_libraries(test_front_ends_agree binloc_component binloc_replay binloc_render gtest_main)
 endif()

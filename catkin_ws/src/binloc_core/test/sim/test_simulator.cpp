@@ -42,6 +42,33 @@ TEST(Simulator, InfoGradientLocalisesTheSource) {
   EXPECT_GT(s.realtime_factor, 1.0);
 }
 
+TEST(Simulator, TheRecordedPosteriorDoesNotTrailTheTruthByHalfAWindow) {
+  // The rotation strategy turns the head at a constant rate. Stage 1 hears each window through
+  // the head of the window's centre, so the posterior lives in that head frame; recorded with
+  // the head pose and time of the window's end (as binloc_sim did), it trailed the truth by
+  // half a window of rotation (0.72 deg at 0.5 rad/s): the mean signed azimuth error once
+  // converged was 0.43 to 0.87 deg per seed then, -0.29 to 0.15 deg now. Its mean over three
+  // seeds must be well inside half the lag.
+  const double period = Simulator(shortScenario(), "rotation", 1).filterPeriod();
+  const double lag = shortScenario().controller.rotation_rate * 0.5 * period;
+  double error_sum = 0.0;
+  int scored = 0;
+  for (uint64_t seed : {3, 5, 7}) {
+    int k = 0;
+    Simulator(shortScenario(), "rotation", seed).run([&](const StepRecord& r, const GmSrUkf&) {
+      EXPECT_NEAR(r.t, (k + 0.5) * period, 1e-12);
+      ++k;
+      if (r.t < 3.0) return;  // the second half: converged in azimuth
+      error_sum += angleDiff(std::atan2(r.estimate.mean.y(), r.estimate.mean.x()),
+                             std::atan2(r.source_in_head.y(), r.source_in_head.x()));
+      ++scored;
+    });
+  }
+  ASSERT_GT(scored, 150);
+  RecordProperty("mean_signed_azimuth_error_mdeg", static_cast<int>(std::lround(1000.0 * rad2deg(error_sum / scored))));
+  EXPECT_LT(std::abs(error_sum / scored), 0.5 * lag);
+}
+
 TEST(Simulator, RunsAreReproducibleAndSeedsDiffer) {
   Scenario sc = shortScenario();
   sc.duration_s = 2.0;

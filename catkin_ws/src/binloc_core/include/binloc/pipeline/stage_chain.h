@@ -9,14 +9,17 @@
 // When to predict. A window's filter step is at the window's time t, the time of its centre
 // sample, where the front end gives the head pose (in a fixed frame: odom, or the world). The
 // filter is predicted by the motion between the previous step's pose and this one (expressed in
-// the previous head frame) over the time between them, BEFORE this window's update; nothing is
-// predicted on the first window (nor on the first after reset()), which has no previous pose.
+// the previous head frame) over the time between them, BEFORE this window's update, since the
+// update's likelihood is in this window's head frame; nothing is predicted on the first window
+// (nor on the first after reset()): there is no previous pose, and no posterior yet either.
 // Why the centre: stage 1 hears the whole window, through a head that moves during it, and the
 // azimuth its likelihood peaks at is the source's as seen from the head of the window's centre
-// (to first order in the motion). The prior must be in that head frame when the window updates
-// it. Predicting to the window's end instead (binloc_sim did) updates an end-of-window prior
-// with a centre-of-window likelihood: the estimate then lags by half a window of head rotation
-// (0.7 deg at the rotation strategy's 0.5 rad/s, the whole of that strategy's azimuth error).
+// (to first order in the motion); the window's update belongs in that head frame, with that
+// pose and time. A step labelled with the window's end instead (binloc_sim did: predicted to
+// the end-of-window pose and scored against the end-of-window truth) holds a posterior that the
+// updates keep in the centre's frame: it trailed the truth by half a window of head rotation
+// (0.7 deg at the rotation strategy's 0.5 rad/s, nearly all of that strategy's azimuth error in
+// the paper Monte Carlo). The component and the replay already stepped at the centre.
 // A window whose time is not after the previous step's (the audio clock went back: a capture
 // restart) predicts nothing and becomes the next step's reference.
 //
