@@ -18,7 +18,7 @@
 // pose and time. A step labelled with the window's end instead (binloc_sim did: predicted to
 // the end-of-window pose and scored against the end-of-window truth) holds a posterior that the
 // updates keep in the centre's frame: it trailed the truth by half a window of head rotation
-// (0.7 deg at the rotation strategy's 0.5 rad/s, nearly all of that strategy's azimuth error in
+// (0.7 deg at the rotation strategy's 0.5 rad/s, more than half of that strategy's azimuth error in
 // the paper Monte Carlo). The component and the replay already stepped at the centre.
 // A window whose time is not after the previous step's (the audio clock went back: a capture
 // restart) predicts nothing and becomes the next step's reference.
