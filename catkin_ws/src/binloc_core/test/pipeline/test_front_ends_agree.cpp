@@ -80,7 +80,7 @@ std::vector<Row> rowsOf(const Mixture& m) {
                     h.gaussian.cov(1, 0), h.gaussian.cov(1, 1)});
   return sorted(rows);
 }
-std::vector<Row> rowsOf(const PosteriorPort& p) {
+std::vector<Row> rowsOf(const TrackValue& p) {
   std::vector<Row> rows;
   for (size_t i = 0; i < p.count; ++i) {
     const HypothesisValue& h = p.hypotheses[i];
@@ -156,14 +156,16 @@ TEST(FrontEnds, TheComponentTheReplayAndTheSimulatorsChainGiveTheSamePosteriorEv
   std::vector<EstimateRow> rows;
   int initialised = 0, most_hypotheses = 0;
   for (int k = 0; k < kWindows; ++k) {
-    const PosteriorPort& robot = component.window(k);
+    const PosteriorPort& port = component.window(k);
+    ASSERT_EQ(port.track_count, 1u);  // the filter's one source
+    const TrackValue& robot = port.tracks[0];
     replay.addAudio(&audio[2 * kWindow * k], kWindow);
     ASSERT_EQ(replay.process(rows), 1u) << "window " << k;
     const double t = (k + 0.5) * chain.windowPeriod();
     chain.step(&audio[2 * kWindow * k], t, head(t));
 
-    ASSERT_EQ(robot.header.seq, static_cast<std::uint64_t>(k + 1));
-    EXPECT_EQ(robot.header.stamp, t);
+    ASSERT_EQ(port.header.seq, static_cast<std::uint64_t>(k + 1));
+    EXPECT_EQ(port.header.stamp, t);
     EXPECT_EQ(rows.back().t, t);
     ASSERT_EQ(robot.initialised, chain.initialised()) << "window " << k;
     ASSERT_EQ(replay.filter().initialised(), chain.initialised()) << "window " << k;
