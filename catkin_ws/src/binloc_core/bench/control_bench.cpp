@@ -24,9 +24,11 @@ Mixture posterior(int n) {
 void controlStep(benchmark::State& state, const char* strategy) {
   ControllerParams p;
   p.strategy = strategy;
-  Controller c(p);
+  Controller c(p, ItdModel());
   const Mixture m = posterior(static_cast<int>(state.range(0)));
-  for (auto _ : state) benchmark::DoNotOptimize(c.step(m, 0.0));
+  JointArray neck;
+  neck.add("neck_joint");
+  for (auto _ : state) benchmark::DoNotOptimize(c.step(m, neck));
   state.counters["evaluations"] = c.diagnostics().horizon_evaluations;
 }
 

@@ -1,8 +1,8 @@
 # control: stage 3, the information-based motion controller (seed paper section 3) and the
 # command shaping (limits, keep-out, neck/base split).
-add_library(binloc_control itd_model.cpp predicted_variance.cpp command_shaping.cpp controller_params.cpp
+add_library(binloc_control itd_model.cpp itd_fit.cpp predicted_variance.cpp command_shaping.cpp controller_params.cpp
   horizon_planner.cpp controller.cpp controller_params_yaml.cpp)
-target_link_libraries(binloc_control PUBLIC binloc_common binloc_filter binloc_io Eigen3::Eigen)
+target_link_libraries(binloc_control PUBLIC binloc_common binloc_filter binloc_hrtf binloc_io Eigen3::Eigen)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control

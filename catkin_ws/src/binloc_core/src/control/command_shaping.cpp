@@ -82,12 +82,12 @@ HeadVelocity applyKeepOut(const HeadVelocity& v, const Mixture& hypotheses, doub
   return out;
 }
 
-MotionCommand splitRotation(const HeadVelocity& v, double neck_angle, const MotionLimits& limits, BaseKind base,
-                            double dt) {
-  MotionCommand cmd;
+BaseAndNeck splitRotation(const HeadVelocity& v, double neck_angle, const JointSpec& joint, const MotionLimits& limits,
+                          BaseKind base, double dt) {
+  BaseAndNeck cmd;
   double neck = v.yaw_rate - limits.neck_centering_gain * neck_angle;
-  neck = clampSym(neck, limits.max_neck_speed);
-  neck = std::clamp(neck, (limits.neck_min - neck_angle) / dt, (limits.neck_max - neck_angle) / dt);
+  neck = clampSym(neck, joint.max_speed);
+  neck = std::clamp(neck, (joint.min - neck_angle) / dt, (joint.max - neck_angle) / dt);
   cmd.neck_velocity = neck;
   cmd.base_wz = clampSym(v.yaw_rate - neck, limits.max_base_yaw_rate);
   const Eigen::Vector2d linear = rotate(neck_angle, v.linear);  // head frame -> base_link
@@ -96,7 +96,7 @@ MotionCommand splitRotation(const HeadVelocity& v, double neck_angle, const Moti
   return cmd;
 }
 
-HeadVelocity headVelocityOf(const MotionCommand& command, double neck_angle) {
+HeadVelocity headVelocityOf(const BaseAndNeck& command, double neck_angle) {
   HeadVelocity v;
   v.linear = rotate(-neck_angle, Eigen::Vector2d(command.base_vx, command.base_vy));
   v.yaw_rate = command.base_wz + command.neck_velocity;

@@ -21,12 +21,14 @@ Gaussian2 controlBelief(const Mixture& posterior, bool use_most_probable) {
   return momentMatch(posterior);
 }
 
-Controller::Controller(const ControllerParams& params)
+Controller::Controller(const ControllerParams& params, const ItdModel& model)
     : params_(validated(params)),
       strategy_(parseStrategy(params.strategy)),
-      model_(params.itd),
+      model_(model),
       weights_(UnscentedWeights::make(params.ukf_alpha, params.ukf_beta, params.ukf_kappa)),
-      planner_(model_, params_) {}
+      planner_(model_, params_),
+      yaw_(yawJoint(params_.joints)),
+      command_joints_(jointArrayOf(params_.joints)) {}
 
 void Controller::setStrategy(const std::string& name) {
   strategy_ = parseStrategy(name);
@@ -77,14 +79,23 @@ HeadVelocity Controller::desiredVelocity(const Mixture& posterior, double neck_a
   }
 }
 
-MotionCommand Controller::step(const Mixture& posterior, double neck_angle) {
+MotionCommand Controller::step(const Mixture& posterior, const JointArray& joints) {
+  const int measured = joints.find(command_joints_.nameOf(yaw_));
+  const double neck_angle = measured >= 0 ? joints.position[measured] : 0.0;
   diagnostics_.desired = projectFeasible(desiredVelocity(posterior, neck_angle), params_.base, neck_angle);
   HeadVelocity v = limitVelocity(diagnostics_.desired, previous_, params_.limits, params_.period);
   v = applyKeepOut(v, posterior, params_.keep_out_radius, params_.keep_out_min_weight, params_.limits,
                    params_.period);
-  const MotionCommand cmd = splitRotation(v, neck_angle, params_.limits, params_.base, params_.period);
-  previous_ = headVelocityOf(cmd, neck_angle);
+  const BaseAndNeck split =
+      splitRotation(v, neck_angle, params_.joints[yaw_], params_.limits, params_.base, params_.period);
+  previous_ = headVelocityOf(split, neck_angle);
   diagnostics_.commanded = previous_;
+  MotionCommand cmd;
+  cmd.base_vx = split.base_vx;
+  cmd.base_vy = split.base_vy;
+  cmd.base_wz = split.base_wz;
+  cmd.joints = command_joints_;
+  cmd.joints.velocity[yaw_] = split.neck_velocity;
   return cmd;
 }
 

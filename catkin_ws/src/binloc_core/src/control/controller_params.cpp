@@ -58,13 +58,9 @@ std::string ControllerParams::validate() const {
   positive("limits.max_yaw_rate", limits.max_yaw_rate);
   positive("limits.max_yaw_accel", limits.max_yaw_accel);
   positive("limits.max_base_yaw_rate", limits.max_base_yaw_rate);
-  positive("limits.max_neck_speed", limits.max_neck_speed);
   nonNegative("limits.neck_centering_gain", limits.neck_centering_gain);
-  if (!(limits.neck_min < 0.0 && limits.neck_max > 0.0))
-    bad << " limits.neck_min=" << limits.neck_min << " limits.neck_max=" << limits.neck_max
-        << " (need neck_min < 0 < neck_max)";
-  const std::string itd_err = itd.validate();
-  if (!itd_err.empty()) bad << " " << itd_err;
+  const std::string joints_err = validateJoints(joints);
+  if (!joints_err.empty()) bad << " " << joints_err;
   positive("itd_noise_std", itd_noise_std);
   if (!(ukf_alpha > 0.0 && ukf_alpha <= 1.0)) bad << " ukf_alpha=" << ukf_alpha << " (expected 0..1)";
   if (!(2.0 + ukf_kappa > 0.0)) bad << " ukf_kappa=" << ukf_kappa << " (need n + kappa > 0, n = 2)";

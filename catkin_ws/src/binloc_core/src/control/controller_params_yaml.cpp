@@ -6,9 +6,37 @@
 
 namespace binloc {
 
+std::vector<JointSpec> jointsFromYaml(const YAML::Node& list) {
+  if (!list.IsSequence())
+    throw std::runtime_error("parameter 'controller.joints' must be a list of {name, axis, min, max, max_speed}");
+  std::vector<JointSpec> joints;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node j = list[i];
+    const std::string where = "controller.joints[" + std::to_string(i) + "]";
+    rejectUnknownKeys(j, where, {"name", "axis", "min", "max", "max_speed"});
+    JointSpec spec;
+    std::string axis = jointAxisName(spec.axis);
+    readOptional(j, "name", spec.name);
+    readOptional(j, "axis", axis);
+    readOptional(j, "min", spec.min);
+    readOptional(j, "max", spec.max);
+    readOptional(j, "max_speed", spec.max_speed);
+    try {
+      spec.axis = parseJointAxis(axis);
+    } catch (const std::invalid_argument& e) {
+      throw std::runtime_error("parameter '" + where + ".axis': " + e.what());
+    }
+    joints.push_back(spec);
+  }
+  return joints;
+}
+
 ControllerParams controllerParamsFromYaml(const YAML::Node& section, ControllerParams p) {
+  if (section && section.IsMap() && section["itd"])
+    throw std::runtime_error("parameter 'controller.itd': the ITD model is now fitted to the HRTF file that is "
+                             "loaded; remove the section");
   rejectUnknownKeys(section, "controller",
-                    {"strategy", "period", "base", "limits", "use_most_probable", "itd", "itd_noise_std", "ukf_alpha",
+                    {"strategy", "period", "base", "limits", "joints", "use_most_probable", "itd_noise_std", "ukf_alpha",
                      "ukf_beta", "ukf_kappa", "keep_out_radius", "keep_out_min_weight", "rotation_rate",
                      "circular_speed", "circular_facing_gain", "horizon_steps", "horizon_segments",
                      "horizon_max_hypotheses", "horizon_refine_iterations", "measurements_per_step"});
@@ -27,26 +55,16 @@ ControllerParams controllerParamsFromYaml(const YAML::Node& section, ControllerP
     const YAML::Node l = section["limits"];
     rejectUnknownKeys(l, "controller.limits",
                       {"max_linear_speed", "max_linear_accel", "max_yaw_rate", "max_yaw_accel", "max_base_yaw_rate",
-                       "neck_min", "neck_max", "max_neck_speed", "neck_centering_gain"});
+                       "neck_centering_gain"});
     readOptional(l, "max_linear_speed", p.limits.max_linear_speed);
     readOptional(l, "max_linear_accel", p.limits.max_linear_accel);
     readOptional(l, "max_yaw_rate", p.limits.max_yaw_rate);
     readOptional(l, "max_yaw_accel", p.limits.max_yaw_accel);
     readOptional(l, "max_base_yaw_rate", p.limits.max_base_yaw_rate);
-    readOptional(l, "neck_min", p.limits.neck_min);
-    readOptional(l, "neck_max", p.limits.neck_max);
-    readOptional(l, "max_neck_speed", p.limits.max_neck_speed);
     readOptional(l, "neck_centering_gain", p.limits.neck_centering_gain);
   }
+  if (section && section.IsMap() && section["joints"]) p.joints = jointsFromYaml(section["joints"]);
   readOptional(section, "use_most_probable", p.use_most_probable);
-  if (section && section.IsMap() && section["itd"]) {
-    const YAML::Node m = section["itd"];
-    rejectUnknownKeys(m, "controller.itd", {"head_radius", "speed_of_sound", "frequency_factor", "two_path_length"});
-    readOptional(m, "head_radius", p.itd.head_radius);
-    readOptional(m, "speed_of_sound", p.itd.speed_of_sound);
-    readOptional(m, "frequency_factor", p.itd.frequency_factor);
-    readOptional(m, "two_path_length", p.itd.two_path_length);
-  }
   readOptional(section, "itd_noise_std", p.itd_noise_std);
   readOptional(section, "ukf_alpha", p.ukf_alpha);
   readOptional(section, "ukf_beta", p.ukf_beta);

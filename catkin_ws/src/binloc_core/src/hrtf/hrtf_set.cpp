@@ -71,9 +71,7 @@ constexpr double kRingElevationToleranceDeg = 0.5;
 
 }  // namespace
 
-HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double sample_rate) {
-  if (!(grid_step_deg > 0.0) || std::abs(360.0 / grid_step_deg - std::round(360.0 / grid_step_deg)) > 1e-9)
-    throw std::invalid_argument("HrtfSet::load: grid_step_deg must be positive and divide 360");
+HrirRing readSofaRing(const std::string& path, double sample_rate) {
   if (!std::ifstream(path)) throw sofaError(path, "cannot open SOFA file (missing or unreadable)");
   int err = 0;
   std::unique_ptr<MYSOFA_HRTF, SofaDeleter> sofa(mysofa_load(path.c_str(), &err));
@@ -92,11 +90,11 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
   if (err != MYSOFA_OK) throw sofaError(path, "SOFA consistency check failed: " + mysofaErrorText(err));
   mysofa_tospherical(sofa.get());  // source positions as (azimuth deg, elevation deg, radius)
 
-  struct Measured { double az; size_t index; };
+  struct Measured { double az; size_t index; double range; };
   std::vector<Measured> ring;
   for (size_t m = 0; m < sofa->M; ++m) {
     const float* pos = sofa->SourcePosition.values + 3 * m;
-    if (std::abs(pos[1]) <= kRingElevationToleranceDeg) ring.push_back({wrapAngle(deg2rad(pos[0])), m});
+    if (std::abs(pos[1]) <= kRingElevationToleranceDeg) ring.push_back({wrapAngle(deg2rad(pos[0])), m, pos[2]});
   }
   if (ring.size() < 8)
     throw sofaError(path, "no horizontal ring: " + std::to_string(ring.size()) +
@@ -118,20 +116,48 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
     if (err != MYSOFA_OK) throw sofaError(path, "cannot resample HRIRs: " + mysofaErrorText(err));
   }
 
+  HrirRing out;
+  out.sample_rate = sofa->DataSamplingRate.values[0];
+  out.taps = sofa->N;
+  for (const Measured& r : ring) {
+    out.azimuths.push_back(r.az);
+    out.range += r.range / static_cast<double>(ring.size());
+    const float* h = sofa->DataIR.values + r.index * 2 * out.taps;
+    out.left.emplace_back(h, h + out.taps);
+    out.right.emplace_back(h + out.taps, h + 2 * out.taps);
+  }
+  return out;
+}
+
+HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double sample_rate) {
+  return fromRing(readSofaRing(path, sample_rate), grid_step_deg, path);
+}
+
+HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin) {
+  if (!(grid_step_deg > 0.0) || std::abs(360.0 / grid_step_deg - std::round(360.0 / grid_step_deg)) > 1e-9)
+    throw std::invalid_argument("HrtfSet: grid_step_deg must be positive and divide 360");
+  if (ring.azimuths.size() < 8 || ring.left.size() != ring.azimuths.size() || ring.right.size() != ring.azimuths.size() ||
+      !std::is_sorted(ring.azimuths.begin(), ring.azimuths.end()) || !(ring.sample_rate > 0.0) || ring.taps == 0 || !(ring.range > 0.0))
+    throw sofaError(origin, "need at least 8 measurements in ascending azimuth, a left and a right HRIR each, a "
+                            "positive sample rate and source distance");
+  for (size_t m = 0; m < ring.azimuths.size(); ++m)
+    if (ring.left[m].size() != ring.taps || ring.right[m].size() != ring.taps)
+      throw sofaError(origin, "HRIR " + std::to_string(m) + " is not " + std::to_string(ring.taps) + " taps long");
   HrtfSet set;
-  set.sample_rate_ = sofa->DataSamplingRate.values[0];
-  set.taps_ = sofa->N;
+  set.sample_rate_ = ring.sample_rate;
+  set.taps_ = ring.taps;
+  set.measured_range_ = ring.range;
 
   // Delay-aligned spectra on a 2x zero-padded DFT: shifting by up to taps samples never wraps
   // the response onto itself.
   set.aligned_fft_ = 2 * set.taps_;
   const size_t bins = set.aligned_fft_ / 2 + 1;
-  for (const Measured& r : ring) {
-    set.measured_az_.push_back(r.az);
+  for (size_t m = 0; m < ring.azimuths.size(); ++m) {
+    set.measured_az_.push_back(ring.azimuths[m]);
     std::array<double, 2> delay{};
     std::array<std::vector<std::complex<double>>, 2> aligned;
     for (int ear = 0; ear < 2; ++ear) {
-      const float* h = sofa->DataIR.values + (r.index * 2 + ear) * set.taps_;
+      const float* h = (ear == 0 ? ring.left[m] : ring.right[m]).data();
       delay[ear] = broadbandDelay(h, set.taps_, set.sample_rate_);
       aligned[ear] = realDft(h, set.taps_, set.aligned_fft_);
       applyDelay(aligned[ear], -delay[ear], set.aligned_fft_);
@@ -171,7 +197,7 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
     if (std::abs(angleDiff(set.measured_az_[m], kPi / 2)) < std::abs(angleDiff(set.measured_az_[left_src], kPi / 2)))
       left_src = m;
   if (!(set.measured_delay_[left_src][0] < set.measured_delay_[left_src][1]))
-    throw sofaError(path, "for the source nearest +90 deg the left ear (receiver 0) does not lead: "
+    throw sofaError(origin, "for the source nearest +90 deg the left ear (receiver 0) does not lead: "
                           "azimuth or ear convention differs from SOFA's counter-clockwise azimuth");
 
   // Uniform grid in (-pi, pi], ascending.

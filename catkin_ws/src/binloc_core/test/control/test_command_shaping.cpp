@@ -52,11 +52,12 @@ TEST(CommandShaping, AscentIsFullSpeedAlongTheScaledGradient) {
 
 TEST(CommandShaping, DifferentialBaseTranslatesOnlyAlongItsAxis) {
   MotionLimits lim;
+  const JointSpec neck;
   const double q = 0.7;  // neck turned left: the base's x axis points to -q in the head frame
   const HeadVelocity v = ascentVelocity({0.0, 1.0, 0.0}, lim, BaseKind::Differential, q);
   const Eigen::Vector2d base_x(std::cos(q), -std::sin(q));
   EXPECT_NEAR(std::abs(v.linear.normalized().dot(base_x)), 1.0, 1e-12);
-  const MotionCommand cmd = splitRotation(v, q, lim, BaseKind::Differential, 0.1);
+  const BaseAndNeck cmd = splitRotation(v, q, neck, lim, BaseKind::Differential, 0.1);
   EXPECT_EQ(cmd.base_vy, 0.0);
   EXPECT_NEAR(cmd.base_vx, v.linear.dot(base_x), 1e-12);
 }
@@ -124,13 +125,14 @@ TEST(CommandShaping, KeepOutIgnoresLightHypothesesAndAllowsLeaving) {
 
 TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   MotionLimits lim;
+  const JointSpec neck;
   const double dt = 0.1;
   // Within every limit the split reproduces the head velocity exactly.
   HeadVelocity v;
   v.linear = {0.1, -0.2};
   v.yaw_rate = 0.5;
   for (double q : {-1.0, 0.0, 0.4}) {
-    const HeadVelocity back = headVelocityOf(splitRotation(v, q, lim, BaseKind::Holonomic, dt), q);
+    const HeadVelocity back = headVelocityOf(splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt), q);
     EXPECT_NEAR((back.linear - v.linear).norm(), 0.0, 1e-12);
     EXPECT_NEAR(back.yaw_rate, v.yaw_rate, 1e-12);
   }
@@ -140,14 +142,14 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   double q = 0.0;
   v.linear.setZero();
   v.yaw_rate = 0.7;
-  MotionCommand cmd;
+  BaseAndNeck cmd;
   for (int k = 0; k < 300; ++k) {
-    cmd = splitRotation(v, q, lim, BaseKind::Holonomic, dt);
-    EXPECT_LE(std::abs(cmd.neck_velocity), lim.max_neck_speed + 1e-12);
+    cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
+    EXPECT_LE(std::abs(cmd.neck_velocity), neck.max_speed + 1e-12);
     EXPECT_LE(std::abs(cmd.base_wz), lim.max_base_yaw_rate + 1e-12);
     q += cmd.neck_velocity * dt;
-    EXPECT_GE(q, lim.neck_min - 1e-12);
-    EXPECT_LE(q, lim.neck_max + 1e-12);
+    EXPECT_GE(q, neck.min - 1e-12);
+    EXPECT_LE(q, neck.max + 1e-12);
   }
   EXPECT_NEAR(cmd.base_wz, 0.7, 1e-3);
   EXPECT_NEAR(q, 0.7 / lim.neck_centering_gain, 1e-3);
@@ -155,14 +157,14 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   // Faster than the base can turn: the neck makes up the rest until it reaches its limit.
   v.yaw_rate = 1.0;
   for (int k = 0; k < 300; ++k) {
-    cmd = splitRotation(v, q, lim, BaseKind::Holonomic, dt);
+    cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
     q += cmd.neck_velocity * dt;
-    EXPECT_LE(q, lim.neck_max + 1e-12);
+    EXPECT_LE(q, neck.max + 1e-12);
   }
   EXPECT_NEAR(cmd.base_wz, lim.max_base_yaw_rate, 1e-9);
   // A head rate beyond base + neck capacity at the joint limit: the neck stops at the limit.
   v.yaw_rate = 5.0;
-  q = lim.neck_max - 0.01;
-  cmd = splitRotation(v, q, lim, BaseKind::Holonomic, dt);
-  EXPECT_LE(q + cmd.neck_velocity * dt, lim.neck_max + 1e-12);
+  q = neck.max - 0.01;
+  cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
+  EXPECT_LE(q + cmd.neck_velocity * dt, neck.max + 1e-12);
 }

@@ -1,12 +1,13 @@
 // The exploration ITD model: its limits against closed forms, its symmetries, the two-path
-// correction, and its fit to the MIT KEMAR HRIRs (which sets the defaults).
+// correction, and its fit to the loaded head (fitItdModel): KEMAR's fit gives the defaults, a
+// scaled KEMAR a scaled radius, a sphere of pure delays its own radius.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <vector>
 
 #include "binloc/common/angles.h"
+#include "binloc/control/itd_fit.h"
 #include "binloc/control/itd_model.h"
 #include "binloc/hrtf/hrtf_set.h"
 
@@ -105,71 +106,41 @@ TEST(ItdModel, RejectsBadParameters) {
   EXPECT_FALSE(p.validate().empty());
 }
 
-// ---- Fit to the MIT KEMAR HRIRs -------------------------------------------------------------
+// ---- Fit to the loaded head ------------------------------------------------------------------
 
 namespace {
 
-constexpr double kSofaRange = 1.4;  // m: the MIT KEMAR measurement distance
+constexpr double kBandLo = 500.0, kBandHi = 1500.0;  // stage 1's default band
 
-struct KemarItds {
-  std::vector<double> azimuth, broadband, band;
-};
-
-/// Interaural phase delay over [lo, hi] Hz, weighted by the cross-spectrum magnitude.
-double bandPhaseDelay(const std::vector<float>& left, const std::vector<float>& right, double fs, double lo,
-                      double hi) {
-  double sum = 0.0, weight = 0.0, previous = 0.0, unwrap = 0.0;
-  bool first = true;
-  for (double f = lo; f <= hi; f += 10.0) {
-    std::complex<double> hl = 0.0, hr = 0.0;
-    for (size_t n = 0; n < left.size(); ++n) {
-      const std::complex<double> e = std::polar(1.0, -2.0 * kPi * f * n / fs);
-      hl += double(left[n]) * e;
-      hr += double(right[n]) * e;
-    }
-    const std::complex<double> cross = std::conj(hl) * hr;  // phase -2 pi f (t_R - t_L)
-    double phase = std::arg(cross);
-    if (!first) {
-      while (phase + unwrap - previous > kPi) unwrap -= 2 * kPi;
-      while (phase + unwrap - previous < -kPi) unwrap += 2 * kPi;
-    }
-    phase += unwrap;
-    previous = phase;
-    first = false;
-    sum += std::abs(cross) * (-phase / (2 * kPi * f));
-    weight += std::abs(cross);
-  }
-  return sum / weight;
+const HrtfSet& kemar() {
+  static const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 5.0);
+  return set;
 }
 
-const KemarItds& kemar() {
-  static const KemarItds k = [] {
-    KemarItds out;
-    const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 5.0);
-    const double fs = set.sampleRate();
-    for (size_t m = 0; m < set.measuredAzimuths().size(); ++m) {
-      out.azimuth.push_back(set.measuredAzimuths()[m]);
-      out.broadband.push_back((set.measuredDelayRight(m) - set.measuredDelayLeft(m)) / fs);
-    }
-    // The 5-deg grid coincides with the measured ring: its HRIRs are the measured ones.
-    for (double az : out.azimuth) {
-      const size_t i = set.nearestIndex(az);
-      out.band.push_back(bandPhaseDelay(set.left(i), set.right(i), fs, 500.0, 1500.0));
-    }
-    return out;
-  }();
-  return k;
+const ItdFit& kemarFit() {
+  static const ItdFit fit = fitItdModel(kemar(), kBandLo, kBandHi);
+  return fit;
+}
+
+/// Band ITDs of a set's measured ring, as the fit sees them.
+std::vector<double> bandItds(const HrtfSet& set) {
+  std::vector<double> out;
+  for (double az : set.measuredAzimuths()) {
+    const HrirPair h = set.at(az);
+    out.push_back(bandPhaseDelay(h.left, h.right, set.sampleRate(), kBandLo, kBandHi));
+  }
+  return out;
 }
 
 struct FitError {
   double rms = 0.0, max = 0.0;
 };
 
-FitError fitError(const ItdModelParams& p, const std::vector<double>& az, const std::vector<double>& itd) {
+FitError fitError(const ItdModelParams& p, const std::vector<double>& az, const std::vector<double>& itd, double range) {
   const ItdModel model(p);
   FitError e;
   for (size_t i = 0; i < az.size(); ++i) {
-    const double d = model.itd(at(az[i], kSofaRange)) - itd[i];
+    const double d = model.itd(at(az[i], range)) - itd[i];
     e.rms += d * d;
     e.max = std::max(e.max, std::abs(d));
   }
@@ -177,58 +148,121 @@ FitError fitError(const ItdModelParams& p, const std::vector<double>& az, const 
   return e;
 }
 
+/// A head that is only delays: each ear's HRIR a windowed-sinc impulse at the plain Woodworth
+/// path of a sphere of radius `a` (no diffraction, no pinna), measured every 5 deg at 1.4 m.
+HrirRing sphereOfDelays(double a, double fs) {
+  HrirRing ring;
+  ring.sample_rate = fs;
+  ring.range = 1.4;
+  ring.taps = 256;
+  const ItdModel woodworth(plainWoodworth(a));
+  for (int deg = -175; deg <= 180; deg += 5) {
+    const double az = deg2rad(deg);
+    ring.azimuths.push_back(az);
+    const double itd = woodworth.itd(at(az, ring.range));
+    for (double delay : {40.0 - 0.5 * itd * fs, 40.0 + 0.5 * itd * fs}) {  // left, right (samples)
+      std::vector<float> h(ring.taps);
+      for (size_t n = 0; n < h.size(); ++n) {
+        const double t = static_cast<double>(n) - delay;
+        const double sinc = std::abs(t) < 1e-12 ? 1.0 : std::sin(kPi * t) / (kPi * t);
+        const double window = std::abs(t) < 32.0 ? 0.5 + 0.5 * std::cos(kPi * t / 32.0) : 0.0;  // Hann, 64 taps
+        h[n] = static_cast<float>(sinc * window);
+      }
+      (ring.left.size() < ring.azimuths.size() ? ring.left : ring.right).push_back(h);
+    }
+  }
+  return ring;
+}
+
 }  // namespace
 
-TEST(ItdModel, KemarDataLookRight) {
-  const KemarItds& k = kemar();
-  ASSERT_EQ(k.azimuth.size(), 72u);
-  for (size_t i = 0; i < k.azimuth.size(); ++i) {
-    // Left sources reach the left ear first, in both measures.
-    if (std::sin(k.azimuth[i]) > 0.2) {
-      EXPECT_GT(k.broadband[i], 0.0) << k.azimuth[i];
-      EXPECT_GT(k.band[i], 0.0) << k.azimuth[i];
+TEST(ItdFit, KemarLeftSourcesLeadOnTheLeftInBothMeasures) {
+  const std::vector<double> band = bandItds(kemar());
+  ASSERT_EQ(band.size(), 72u);
+  for (size_t m = 0; m < band.size(); ++m) {
+    if (std::sin(kemar().measuredAzimuths()[m]) > 0.2) {
+      EXPECT_GT(kemar().measuredItd(m), 0.0) << m;
+      EXPECT_GT(band[m], 0.0) << m;
     }
   }
 }
 
-TEST(ItdModel, DefaultsAreTheKemarFit) {
-  const KemarItds& k = kemar();
-  // 1) Head radius: plain finite-distance Woodworth (high-frequency model, A&H) against the
-  //    broadband delays, least squares over a 0.5 mm grid.
-  double best_a = 0.0, best_rms = 1e9;
-  for (double a = 0.070; a <= 0.110; a += 0.0005) {
-    const double rms = fitError(plainWoodworth(a), k.azimuth, k.broadband).rms;
-    if (rms < best_rms) best_rms = rms, best_a = a;
-  }
+TEST(ItdFit, KemarFitReproducesTheDefaults) {
+  // The defaults are the KEMAR fit (the constants the paper figures were made with): radius
+  // within 0.5 mm, band factor within 0.01, two-path length within 5 mm.
+  const ItdFit& fit = kemarFit();
   const ItdModelParams defaults;
-  std::printf("KEMAR broadband fit: head_radius = %.4f m, rms %.1f us\n", best_a, best_rms * 1e6);
-  EXPECT_NEAR(defaults.head_radius, best_a, 0.00051);
-  EXPECT_LT(best_rms, 40e-6);
-
-  // 2) Band corrections at that radius: frequency factor (0.01 grid) and two-path length.
-  double best_k = 0.0, best_l = 0.0;
-  best_rms = 1e9;
-  for (double kf = 1.0; kf <= 1.4001; kf += 0.01)
-    for (double l : {0.0, 0.01, 0.02, 0.03, 0.05, 0.08}) {
-      ItdModelParams p = plainWoodworth(defaults.head_radius);
-      p.frequency_factor = kf;
-      p.two_path_length = l;
-      const double rms = fitError(p, k.azimuth, k.band).rms;
-      if (rms < best_rms) best_rms = rms, best_k = kf, best_l = l;
-    }
-  std::printf("KEMAR 0.5-1.5 kHz fit: frequency_factor = %.2f, two_path_length = %.2f m, rms %.1f us\n", best_k,
-              best_l, best_rms * 1e6);
-  EXPECT_NEAR(defaults.frequency_factor, best_k, 0.0051);
-  EXPECT_NEAR(defaults.two_path_length, best_l, 1e-9);
-
-  // 3) The default model against the band ITD the filter actually sees: within 25 us rms and
-  //    50 us everywhere (about 5 deg near the boresight, less than the likelihood's width);
-  //    the uncorrected Woodworth misses by more.
-  const FitError fitted = fitError(defaults, k.azimuth, k.band);
-  const FitError uncorrected = fitError(plainWoodworth(defaults.head_radius), k.azimuth, k.band);
-  std::printf("band ITD error: corrected rms %.1f max %.1f us; plain Woodworth rms %.1f max %.1f us\n",
-              fitted.rms * 1e6, fitted.max * 1e6, uncorrected.rms * 1e6, uncorrected.max * 1e6);
+  std::printf("KEMAR fit: head_radius %.5f m (broadband rms %.1f us), frequency_factor %.4f, two_path_length %.3f m, "
+              "band rms %.1f max %.1f us\n",
+              fit.params.head_radius, fit.broadband_rms * 1e6, fit.params.frequency_factor, fit.params.two_path_length,
+              fit.band_rms * 1e6, fit.band_max * 1e6);
+  EXPECT_NEAR(fit.params.head_radius, defaults.head_radius, 0.0005);
+  EXPECT_NEAR(fit.params.frequency_factor, defaults.frequency_factor, 0.01);
+  EXPECT_NEAR(fit.params.two_path_length, defaults.two_path_length, 0.005);
+  EXPECT_EQ(fit.params.speed_of_sound, defaults.speed_of_sound);
+  EXPECT_LT(fit.broadband_rms, 40e-6);
+  // Against the band ITD the filter actually sees: within 25 us rms and 50 us everywhere (about
+  // 5 deg near the boresight, less than the likelihood's width); the uncorrected Woodworth of
+  // the same radius misses by more. Residuals recomputed here, independently of the fit's own.
+  const std::vector<double> band = bandItds(kemar());
+  const FitError fitted = fitError(fit.params, kemar().measuredAzimuths(), band, kemar().measuredRange());
+  const FitError uncorrected =
+      fitError(plainWoodworth(fit.params.head_radius), kemar().measuredAzimuths(), band, kemar().measuredRange());
+  EXPECT_NEAR(fitted.rms, fit.band_rms, 1e-12);
   EXPECT_LT(fitted.rms, 25e-6);
   EXPECT_LT(fitted.max, 50e-6);
   EXPECT_LT(fitted.rms, 0.8 * uncorrected.rms);
+  EXPECT_NEAR(kemar().measuredRange(), 1.4, 1e-6);  // the MIT measurement distance
+}
+
+TEST(ItdFit, AScaledHeadGivesAScaledRadius) {
+  // KEMAR 1.3 times larger: its HRIRs stretched in time by 1.3 (resampled to 1.3 x 44.1 kHz and
+  // played at 44.1 kHz), so every delay, hence every ITD, grows by 1.3.
+  constexpr double kScale = 1.3;
+  HrirRing ring = readSofaRing(kDefaultSofaPath, kScale * 44100.0);
+  ring.sample_rate = 44100.0;
+  const HrtfSet big = HrtfSet::fromRing(ring, 5.0, "KEMAR x 1.3");
+  // The data: the broadband ITDs scale by 1.3, within 2 % in the least-squares sense and 40 us
+  // at any azimuth (not exactly: the delay estimator's 1.5 kHz band covers 1.95 kHz of the
+  // original head, where its delays differ a little).
+  ASSERT_EQ(big.measuredAzimuths().size(), kemar().measuredAzimuths().size());
+  double xy = 0.0, xx = 0.0, worst = 0.0;
+  for (size_t m = 0; m < big.measuredAzimuths().size(); ++m) {
+    xy += big.measuredItd(m) * kemar().measuredItd(m);
+    xx += kemar().measuredItd(m) * kemar().measuredItd(m);
+    worst = std::max(worst, std::abs(big.measuredItd(m) - kScale * kemar().measuredItd(m)));
+  }
+  std::printf("KEMAR x 1.3 data: broadband ITD scale %.4f, largest deviation from 1.3 x %.1f us\n", xy / xx,
+              worst * 1e6);
+  EXPECT_NEAR(xy / xx, kScale, 0.02 * kScale);
+  EXPECT_LT(worst, 40e-6);
+
+  const ItdFit fit = fitItdModel(big, kBandLo, kBandHi);
+  std::printf("KEMAR x 1.3 fit: head_radius %.5f m (%.3f x KEMAR's), frequency_factor %.4f, two_path_length %.3f m, "
+              "band rms %.1f max %.1f us\n",
+              fit.params.head_radius, fit.params.head_radius / kemarFit().params.head_radius,
+              fit.params.frequency_factor, fit.params.two_path_length, fit.band_rms * 1e6, fit.band_max * 1e6);
+  EXPECT_NEAR(fit.params.head_radius / kemarFit().params.head_radius, kScale, 0.02 * kScale);
+  // The fitted model follows this head's band ITDs as closely as KEMAR's follows KEMAR's, in
+  // proportion (rms 1.3 x 25 us, max 1.3 x 50 us); KEMAR's own model misses them by far.
+  const std::vector<double> band = bandItds(big);
+  const FitError fitted = fitError(fit.params, big.measuredAzimuths(), band, big.measuredRange());
+  EXPECT_LT(fitted.rms, kScale * 25e-6);
+  EXPECT_LT(fitted.max, kScale * 50e-6);
+  const FitError kemar_model = fitError(kemarFit().params, big.measuredAzimuths(), band, big.measuredRange());
+  EXPECT_GT(kemar_model.rms, 3.0 * fitted.rms);
+}
+
+TEST(ItdFit, ASphereOfDelaysIsRecoveredExactly) {
+  // A head whose ITDs are the plain Woodworth model of a 10 cm sphere: the fit finds that
+  // radius, no band correction (a pure delay has the same phase delay at every frequency) and
+  // matches the ITDs to a few microseconds (the fractional-delay estimate's error).
+  const HrtfSet sphere = HrtfSet::fromRing(sphereOfDelays(0.100, 44100.0), 5.0, "sphere of delays");
+  const ItdFit fit = fitItdModel(sphere, kBandLo, kBandHi);
+  std::printf("sphere fit: head_radius %.5f m, frequency_factor %.4f, two_path_length %.3f m, band rms %.2f us\n",
+              fit.params.head_radius, fit.params.frequency_factor, fit.params.two_path_length, fit.band_rms * 1e6);
+  EXPECT_NEAR(fit.params.head_radius, 0.100, 0.0005);
+  EXPECT_NEAR(fit.params.frequency_factor, 1.0, 0.01);
+  EXPECT_LT(fit.broadband_rms, 3e-6);
+  EXPECT_LT(fit.band_rms, 3e-6);
 }

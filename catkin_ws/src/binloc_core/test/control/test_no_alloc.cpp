@@ -19,11 +19,12 @@ TEST(ControlNoAlloc, StepDoesNotAllocate) {
   for (const char* name : {"static", "rotation", "circular", "info_gradient", "info_horizon"}) {
     ControllerParams p;
     p.strategy = name;
-    Controller c(p);
-    c.step(posterior, 0.0);  // warm-up outside the count
+    Controller c(p, ItdModel());
+    JointArray joints;
+    joints.add("neck_joint");
+    c.step(posterior, joints);  // warm-up outside the count
     const long before = binloc_test::operator_new_calls.load();
-    double neck = 0.0;
-    for (int k = 0; k < 20; ++k) neck += 0.1 * c.step(posterior, neck).neck_velocity;
+    for (int k = 0; k < 20; ++k) joints.position[0] += 0.1 * c.step(posterior, joints).joints.velocity[0];
     EXPECT_EQ(binloc_test::operator_new_calls.load() - before, 0) << name;
   }
 }

@@ -1,12 +1,13 @@
 // iso_itd_markers: curves of equal interaural time difference around the head, in the manner of
 // the seed paper's Figure 1, for rviz (optional layer of inspect.launch and sim.launch). The ITD
 // is the component's own exploration model (binloc::ItdModel: finite-distance Woodworth-
-// Schlosberg with the KEMAR fit), so the curves show what the controller believes: an ITD
+// Schlosberg fitted to the same HRTF file, fitItdModel), so the curves show what the controller believes: an ITD
 // measurement puts the source on one such curve, in front OR behind (the model is front/back
 // symmetric), and at close range the curves bend, which is why moving reveals the range.
 //
 // Parameters (private): levels_us (ITD levels, microseconds; -600..600 by 150), min_range
-// (0.15 m), max_range (3 m), range_step (0.02 m), frame (head).
+// (0.15 m), max_range (3 m), range_step (0.02 m), frame (head), hrtf (the component's SOFA file;
+// MIT KEMAR), band_low_hz and band_high_hz (stage 1's band; 500, 1500).
 // Publishes ~markers (visualization_msgs/MarkerArray, latched, and again every second, because
 // rviz drops markers whose frame it does not know yet, e.g. before a bag's tf has played): one
 // LINE_STRIP per level and side, stamped 0 so that rviz draws them on the newest head pose.
@@ -14,9 +15,10 @@
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
-#include "binloc/control/itd_model.h"
+#include "binloc/control/itd_fit.h"
 
 namespace {
 
@@ -68,7 +70,20 @@ int main(int argc, char** argv) {
     ROS_FATAL("iso_itd_markers: need 0 < min_range < max_range and range_step > 0; no curves drawn");
     return 1;
   }
-  const binloc::ItdModel model;
+  std::string hrtf = binloc::kDefaultSofaPath;
+  double band_low = 500.0, band_high = 1500.0;
+  pnh.param("hrtf", hrtf, hrtf);
+  pnh.param("band_low_hz", band_low, band_low);
+  pnh.param("band_high_hz", band_high, band_high);
+  std::unique_ptr<binloc::ItdModel> fitted;
+  try {
+    fitted = std::make_unique<binloc::ItdModel>(
+        binloc::fitItdModel(binloc::HrtfSet::load(hrtf, 5.0), band_low, band_high).params);
+  } catch (const std::exception& e) {
+    ROS_FATAL("iso_itd_markers: %s; set ~hrtf to the component's SOFA file", e.what());
+    return 1;
+  }
+  const binloc::ItdModel& model = *fitted;
   visualization_msgs::MarkerArray out;
   int id = 0;
   for (double level_us : levels_us) {

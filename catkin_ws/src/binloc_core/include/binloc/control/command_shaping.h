@@ -2,11 +2,13 @@
 // From a desired head motion to safe actuator commands (design.md section 3): velocity and
 // acceleration limits, the keep-out radius around the hypotheses, and the split of the head's
 // rotation between the neck joint and the base. All functions are allocation-free.
-// Kinematics: the neck axis is vertical through the origins of base_link and head, so the head's
-// translation in its frame is R(-q) times the base's, and head yaw rate = base yaw rate + q_dot.
+// "The neck" here is the head's yaw joint (joints.h): its axis is vertical through the origins of
+// base_link and head, so the head's translation in its frame is R(-q) times the base's, and head
+// yaw rate = base yaw rate + q_dot. Other joints do not move the head in the plane.
 #include <Eigen/Core>
 
 #include "binloc/common/gaussian_mixture.h"
+#include "binloc/common/joints.h"
 #include "binloc/control/controller_params.h"
 
 namespace binloc {
@@ -17,10 +19,17 @@ struct HeadVelocity {
   double yaw_rate = 0.0;                             ///< rad/s
 };
 
-/// What the controller sends: base twist (base_link frame, cmd_vel) and neck joint velocity.
+/// The split of a head velocity: base twist (base_link frame) and the yaw joint's velocity.
+struct BaseAndNeck {
+  double base_vx = 0.0, base_vy = 0.0, base_wz = 0.0;  ///< m/s, m/s, rad/s
+  double neck_velocity = 0.0;                          ///< rad/s, the yaw joint
+};
+
+/// What the controller sends: base twist (base_link frame, cmd_vel) and a velocity command for
+/// every joint of the head (`joints.velocity`, rad/s; `joints.position` unused).
 struct MotionCommand {
   double base_vx = 0.0, base_vy = 0.0, base_wz = 0.0;  ///< m/s, m/s, rad/s
-  double neck_velocity = 0.0;                          ///< rad/s
+  JointArray joints;
 };
 
 /// Steepest ascent of a function with gradient `gradient` (w.r.t. (T_x, T_y, phi)) under the
@@ -47,14 +56,14 @@ HeadVelocity limitVelocity(const HeadVelocity& desired, const HeadVelocity& prev
 HeadVelocity applyKeepOut(const HeadVelocity& v, const Mixture& hypotheses, double radius, double min_weight,
                           const MotionLimits& limits, double dt);
 
-/// Splits the head velocity into neck and base commands: the neck takes the yaw rate (minus a
-/// re-centring term the base makes up), within its speed limit and without passing its joint
-/// limits in the next period; the base takes the remaining yaw (clamped to its limit) and the
-/// translation rotated into base_link.
-MotionCommand splitRotation(const HeadVelocity& v, double neck_angle, const MotionLimits& limits, BaseKind base,
-                            double dt);
+/// Splits the head velocity into neck and base commands: the neck (joint `neck`) takes the yaw
+/// rate (minus a re-centring term the base makes up), within its speed limit and without passing
+/// its joint limits in the next period; the base takes the remaining yaw (clamped to its limit)
+/// and the translation rotated into base_link.
+BaseAndNeck splitRotation(const HeadVelocity& v, double neck_angle, const JointSpec& neck, const MotionLimits& limits,
+                          BaseKind base, double dt);
 
 /// The head velocity that a command produces (inverse of splitRotation's kinematics).
-HeadVelocity headVelocityOf(const MotionCommand& command, double neck_angle);
+HeadVelocity headVelocityOf(const BaseAndNeck& command, double neck_angle);
 
 }  // namespace binloc

@@ -1,6 +1,7 @@
 #pragma once
 // The stage-3 motion controller (seed paper section 3; design.md section 3): once per control
-// period, from the GMsrUKF posterior and the neck angle, a base twist and a neck velocity.
+// period, from the GMsrUKF posterior and the head's joint state, a base twist and a velocity for
+// each joint of the head (params.joints): the yaw joint turns the head, the others hold still.
 // Strategies, selectable at run time: static, rotation, circular, info_gradient (the paper:
 // ascend the gradient at u = 0 of the predicted ITD variance F), info_horizon (see
 // horizon_planner.h). Every strategy's desired head velocity goes through the same shaping:
@@ -29,8 +30,9 @@ struct ControlDiagnostics {
 
 class Controller {
  public:
+  /// `model`: the ITD model of the head that is loaded (fitItdModel of stage 1's HrtfSet).
   /// Throws std::invalid_argument with params.validate()'s message, or for an unknown strategy.
-  explicit Controller(const ControllerParams& params);
+  Controller(const ControllerParams& params, const ItdModel& model);
 
   /// Switches strategy by name (throws std::invalid_argument on an unknown name, keeping the
   /// current one); resets the command history.
@@ -39,8 +41,10 @@ class Controller {
   const ControllerParams& params() const { return params_; }
 
   /// One control period. `posterior`: the filter's hypotheses (may be empty before
-  /// initialisation: then only `rotation` moves); `neck_angle`: measured joint position, rad.
-  MotionCommand step(const Mixture& posterior, double neck_angle);
+  /// initialisation: then only `rotation` moves); `joints`: the measured joint state, looked up
+  /// by name (a joint it lacks is at 0, as before its first measurement). The command lists
+  /// params().joints in order.
+  MotionCommand step(const Mixture& posterior, const JointArray& joints);
   const ControlDiagnostics& diagnostics() const { return diagnostics_; }
   /// Forgets the previous command (acceleration limits start from rest) and the planner's plan.
   void reset();
@@ -53,6 +57,8 @@ class Controller {
   ItdModel model_;
   UnscentedWeights weights_;
   HorizonPlanner planner_;
+  std::size_t yaw_;        // the yaw joint's index in params_.joints and in the command
+  JointArray command_joints_;  // the command's joints, velocities 0
   HeadVelocity previous_;
   ControlDiagnostics diagnostics_;
 };

@@ -2,8 +2,10 @@
 // Parameters of the stage-3 controller (design.md section 3). Velocities are of the head in its
 // own frame unless named base or neck; SI units.
 #include <string>
+#include <vector>
 
-#include "binloc/control/itd_model.h"
+#include "binloc/common/joints.h"
+
 
 namespace binloc {
 
@@ -25,11 +27,8 @@ struct MotionLimits {
   double max_yaw_rate = 1.0;           ///< rad/s, head (neck + base) yaw rate
   double max_yaw_accel = 2.0;          ///< rad/s^2, head yaw
   double max_base_yaw_rate = 0.8;      ///< rad/s
-  double neck_min = -2.0;              ///< rad, joint limits
-  double neck_max = 2.0;               ///< rad
-  double max_neck_speed = 1.0;         ///< rad/s
-  /// 1/s: the base turns to bring the neck back to 0 at this rate, without changing the head's
-  /// yaw rate, so that the neck keeps room to move both ways.
+  /// 1/s: the base turns to bring the neck (the yaw joint) back to 0 at this rate, without
+  /// changing the head's yaw rate, so that the neck keeps room to move both ways.
   double neck_centering_gain = 0.5;
 };
 
@@ -38,11 +37,14 @@ struct ControllerParams {
   double period = 0.1;                 ///< s, control period (10 Hz)
   BaseKind base = BaseKind::Holonomic;
   MotionLimits limits;
+  /// The head's joints with their axes and limits (joints.h). The controller turns the head with
+  /// the yaw joint and commands every other joint to hold still (velocity 0): the filter's
+  /// model is the horizontal plane. Default: one yaw joint `neck_joint`, +-2 rad, 1 rad/s.
+  std::vector<JointSpec> joints{JointSpec{}};
 
   /// Belief for info_gradient, circular and the keep-out: false = moment-matched Gaussian of
   /// the mixture, true = its most probable hypothesis.
   bool use_most_probable = false;
-  ItdModelParams itd;
   /// s: standard deviation of the exploration measurement noise v (R = std^2). About 3 deg of
   /// azimuth at the boresight (dITD/dtheta = 11 us/deg for KEMAR at 1 kHz).
   double itd_noise_std = 30e-6;

@@ -14,9 +14,11 @@
 //  - Frequency: Woodworth is the high-frequency limit; below ~1.5 kHz the ITD of a sphere is
 //    larger (up to 3/2 at very low frequency, Kuhn 1977). One factor scales the model to the
 //    analysis band.
-// Defaults fitted to the MIT KEMAR HRIRs (test/control/test_itd_model.cpp refits them):
-//  head_radius from the broadband (onset) interaural delays with the plain model; then the
-//  frequency factor and two-path length from the interaural phase delay over 0.5-1.5 kHz.
+// The stages use the model fitted to the HRTF set that is loaded (itd_fit.h). The defaults are
+// that fit for the MIT KEMAR HRIRs (test/control/test_itd_model.cpp checks it), for tools and
+// tests that have no HRTF set: head_radius from the broadband interaural delays with the plain
+// model; then the frequency factor and two-path length from the interaural phase delay over
+// 0.5-1.5 kHz.
 // Sign: ITD = t_right - t_left, seconds, > 0 for a source on the left (+y).
 #include <Eigen/Core>
 #include <cmath>

@@ -28,6 +28,20 @@ struct HrtfBins {
   std::vector<std::complex<double>> left, right;
 };
 
+/// The horizontal ring of a measured head: what an HRTF set is made from (a SOFA file's
+/// elevation-0 measurements, or a head a test builds).
+struct HrirRing {
+  double sample_rate = 0.0;      ///< Hz
+  double range = 0.0;            ///< m, distance of the sources from the head centre
+  size_t taps = 0;               ///< HRIR length, samples
+  std::vector<double> azimuths;  ///< rad, ascending in (-pi, pi]
+  std::vector<std::vector<float>> left, right;  ///< per measurement, `taps` each
+};
+
+/// The elevation-0 ring of a SOFA file, resampled to `sample_rate` when > 0. Throws like
+/// HrtfSet::load for a bad file.
+HrirRing readSofaRing(const std::string& path, double sample_rate = 0.0);
+
 class HrtfSet {
  public:
   /// Loads the elevation-0 ring of `path` and interpolates it to a uniform azimuth grid with
@@ -40,6 +54,8 @@ class HrtfSet {
   /// not 2 receivers), no horizontal ring, or ears in an unexpected order.
   static HrtfSet load(const std::string& path = kDefaultSofaPath, double grid_step_deg = 1.0,
                       double sample_rate = 0.0);
+  /// The same from a ring already read; `origin` names it in error messages.
+  static HrtfSet fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin);
 
   double sampleRate() const { return sample_rate_; }
   size_t size() const { return azimuths_.size(); }             ///< grid points
@@ -69,6 +85,9 @@ class HrtfSet {
   const std::vector<double>& measuredAzimuths() const { return measured_az_; }
   double measuredDelayLeft(size_t m) const { return measured_delay_[m][0]; }
   double measuredDelayRight(size_t m) const { return measured_delay_[m][1]; }
+  /// Interaural time difference of measurement m, seconds (as itd()).
+  double measuredItd(size_t m) const { return (measured_delay_[m][1] - measured_delay_[m][0]) / sample_rate_; }
+  double measuredRange() const { return measured_range_; }  ///< m, source distance of the ring
 
  private:
   HrtfSet() = default;
@@ -77,6 +96,7 @@ class HrtfSet {
   double sample_rate_ = 0.0;
   size_t taps_ = 0;
   double grid_step_ = 0.0;
+  double measured_range_ = 0.0;
   std::vector<double> azimuths_;
   std::vector<std::vector<float>> left_, right_;
   std::vector<double> delay_left_, delay_right_;
