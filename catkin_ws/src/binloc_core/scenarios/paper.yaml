@@ -22,9 +22,8 @@ limits:
   max_yaw_rate: 1.0
   max_yaw_accel: 2.0
   max_base_yaw_rate: 0.8
-  neck_min: -2.0
-  neck_max: 2.0
-  max_neck_speed: 1.0
+joints:                     # the head's joints, base side first: one yaw neck
+  - {name: neck_joint, axis: yaw, min: -2.0, max: 2.0, max_speed: 1.0}
 likelihood:
   window_s: 0.05            # one likelihood per 50 ms: the 20 Hz filter
   frame_length: 512         # 32 ms at 16 kHz

@@ -69,10 +69,10 @@ void Component::commitAudio() { audio_in_.commitPush(); }
 
 bool Component::pushPose(const StampedPose& pose) { return pose_in_.tryPush(pose); }
 
-void Component::setNeck(double position, bool fault, const char* detail) {
+void Component::setJoints(const JointArray& joints, bool fault, const char* detail) {
   std::lock_guard<std::mutex> lock(neck_writer_);
   NeckInput& in = neck_in_.back();
-  in.position = position;
+  in.joints = joints;
   in.fault = fault;
   std::snprintf(in.detail, sizeof(in.detail), "%s", detail ? detail : "");
   neck_in_.publish();
@@ -164,13 +164,21 @@ void Component::drainInputs() {
   }
   if (neck_in_.fetch()) {
     const NeckInput& in = neck_in_.front();
-    if (!std::isfinite(in.position)) {
-      ++nonfinite_inputs_;  // keep the last finite angle; the fault state is still news
-      neck_.fault = in.fault;
-      std::memcpy(neck_.detail, in.detail, sizeof(neck_.detail));
-    } else {
-      neck_ = in;
+    for (std::size_t i = 0; i < in.joints.count; ++i) {
+      if (!std::isfinite(in.joints.position[i])) {
+        ++nonfinite_inputs_;  // keep the last finite angle; the fault state is still news
+        continue;
+      }
+      const int known = neck_.joints.find(in.joints.nameOf(i));
+      if (known >= 0) {
+        neck_.joints.position[known] = in.joints.position[i];
+        neck_.joints.velocity[known] = in.joints.velocity[i];
+      } else {
+        neck_.joints.add(in.joints.nameOf(i), in.joints.position[i], in.joints.velocity[i]);  // full: ignored
+      }
     }
+    neck_.fault = in.fault;
+    std::memcpy(neck_.detail, in.detail, sizeof(neck_.detail));
   }
 }
 
@@ -359,7 +367,7 @@ CodelState Component::execCodel() {
     return CodelState::stop;
   }
   CommandPort& cmd = command_.back();
-  pipeline_->control(neck_.position, cmd);
+  pipeline_->control(neck_.joints, cmd);
   cmd.moving = true;
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = post.header.stamp;
@@ -374,7 +382,13 @@ void Component::stopCodel() {
   pipeline_->resetControl();
   CommandPort& cmd = command_.back();
   cmd.moving = false;
-  cmd.base_vx = cmd.base_vy = cmd.base_wz = cmd.neck_velocity = 0.0;
+  cmd.base_vx = cmd.base_vy = cmd.base_wz = 0.0;
+  // Zero for every joint commanded last (else every joint measured): the drives stop now
+  // rather than at their watchdog.
+  const JointArray& last = command_.lastPublished().joints;
+  cmd.joints = last.count > 0 ? last : neck_.joints;
+  cmd.joints.position.fill(0.0);
+  cmd.joints.velocity.fill(0.0);
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = posterior_.lastPublished().header.stamp;
   cmd.header.audio_arrival_ns = 0;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "binloc/control/itd_fit.h"
+
 
 namespace binloc {
 namespace component {
@@ -13,7 +15,8 @@ MathsPipeline::MathsPipeline(const MathsConfig& config)
       hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
       estimator_(std::make_unique<AzimuthEstimator>(hrtf_, config.sample_rate, config.likelihood)),
       filter_(config.filter),
-      controller_(config.control),
+      controller_(config.control, ItdModel(fitItdModel(hrtf_, config.likelihood.band_low_hz,
+                                                        config.likelihood.band_high_hz).params)),
       azimuth_(hrtf_.size()),
       log_likelihood_(hrtf_.size()) {
   if (hrtf_.size() > kMaxAzimuths) {
@@ -106,12 +109,12 @@ void MathsPipeline::filter(const Pose2& head_motion, double dt, const Likelihood
   out.front_back_resolved = other_side < config_.front_back_resolved_weight;
 }
 
-void MathsPipeline::control(double neck_angle, CommandPort& out) {
-  const MotionCommand cmd = controller_.step(filter_.hypotheses(), neck_angle);
+void MathsPipeline::control(const JointArray& joints, CommandPort& out) {
+  const MotionCommand cmd = controller_.step(filter_.hypotheses(), joints);
   out.base_vx = cmd.base_vx;
   out.base_vy = cmd.base_vy;
   out.base_wz = cmd.base_wz;
-  out.neck_velocity = cmd.neck_velocity;
+  out.joints = cmd.joints;
 }
 
 }  // namespace component

@@ -5,17 +5,28 @@
 
 namespace binloc {
 
-NeckDrive::NeckDrive(double angle, double time_constant_s, const MotionLimits& limits)
-    : angle_(angle), time_constant_(time_constant_s), limits_(limits) {}
+JointDrives::JointDrives(const std::vector<JointSpec>& joints, const JointArray& initial, double time_constant_s)
+    : joints_(joints), state_(jointArrayOf(joints)), time_constant_(time_constant_s) {
+  for (std::size_t i = 0; i < state_.count; ++i) {
+    const int k = initial.find(state_.nameOf(i));
+    if (k >= 0) state_.position[i] = initial.position[k];
+  }
+}
 
-void NeckDrive::step(double velocity_command, double dt) {
-  const double target = std::clamp(velocity_command, -limits_.max_neck_speed, limits_.max_neck_speed);
+void JointDrives::step(const JointArray& command, double dt) {
   const double blend = time_constant_ > 0.0 ? 1.0 - std::exp(-dt / time_constant_) : 1.0;
-  velocity_ += (target - velocity_) * blend;
-  angle_ += velocity_ * dt;
-  if (angle_ > limits_.neck_max || angle_ < limits_.neck_min) {  // mechanical stop
-    angle_ = std::clamp(angle_, limits_.neck_min, limits_.neck_max);
-    velocity_ = 0.0;
+  for (std::size_t i = 0; i < state_.count; ++i) {
+    const JointSpec& j = joints_[i];
+    const int k = command.find(state_.nameOf(i));
+    const double target = std::clamp(k >= 0 ? command.velocity[k] : 0.0, -j.max_speed, j.max_speed);
+    double& angle = state_.position[i];
+    double& velocity = state_.velocity[i];
+    velocity += (target - velocity) * blend;
+    angle += velocity * dt;
+    if (angle > j.max || angle < j.min) {  // mechanical stop
+      angle = std::clamp(angle, j.min, j.max);
+      velocity = 0.0;
+    }
   }
 }
 

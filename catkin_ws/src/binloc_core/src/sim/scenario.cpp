@@ -97,7 +97,7 @@ Scenario parse(const YAML::Node& root, const std::filesystem::path& path) {
   s.name = path.stem().string();
   rejectUnknownKeys(root, "scenario",
                     {"duration_s", "sample_rate", "hrtf", "source", "signal", "snr_db", "initial_pose", "kinematics",
-                     "limits", "likelihood", "filter", "controller"});
+                     "limits", "joints", "likelihood", "filter", "controller"});
   readRequired(root, "duration_s", s.duration_s);
   require(s.duration_s > 0.0 && s.duration_s <= 3600.0, "duration_s must be in (0, 3600] s");
   readOptional(root, "sample_rate", s.sample_rate);
@@ -125,14 +125,18 @@ Scenario parse(const YAML::Node& root, const std::filesystem::path& path) {
   if (has(root, "kinematics")) readKinematics(root["kinematics"], s.kinematics);
   if (has(root, "likelihood")) s.likelihood = likelihoodParamsFromYaml(root["likelihood"], s.likelihood);
   if (has(root, "filter")) s.filter = filterParamsFromYaml(root["filter"], s.filter);
-  // The robot's limits bind both the controller and the simulated drives: one top-level section.
+  // The robot's limits and joints bind both the controller and the simulated drives: top-level
+  // sections.
   YAML::Node controller = has(root, "controller") ? YAML::Clone(root["controller"]) : YAML::Node(YAML::NodeType::Map);
   require(!has(controller, "limits"), "controller.limits: put the limits in the top-level 'limits' section");
+  require(!has(controller, "joints"), "controller.joints: put the joints in the top-level 'joints' section");
   if (has(root, "limits")) controller["limits"] = root["limits"];
+  if (has(root, "joints")) controller["joints"] = root["joints"];
   controller["base"] = s.kinematics.differential ? "differential" : "holonomic";
   s.controller = controllerParamsFromYaml(controller, s.controller);
-  require(s.initial_neck >= s.controller.limits.neck_min && s.initial_neck <= s.controller.limits.neck_max,
-          "initial_pose.neck_deg is outside limits.neck_min..neck_max");
+  const JointSpec& neck = s.controller.joints[yawJoint(s.controller.joints)];
+  require(s.initial_neck >= neck.min && s.initial_neck <= neck.max,
+          "initial_pose.neck_deg is outside the yaw joint's limits (joints: min..max)");
   return s;
 }
 

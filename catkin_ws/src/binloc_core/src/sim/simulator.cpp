@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "binloc/control/itd_fit.h"
 #include "binloc/filter/likelihood_mixture.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
@@ -48,7 +49,12 @@ ControllerParams withStrategy(ControllerParams p, const std::string& strategy) {
   return p;
 }
 
-Pose2 headOf(const Pose2& base, double neck) { return base.compose(Pose2{0.0, 0.0, neck}); }
+/// The head's joints at the start: the yaw joint at the scenario's neck angle, the others at 0.
+JointArray initialJoints(const Scenario& s) {
+  JointArray joints = jointArrayOf(s.controller.joints);
+  joints.position[yawJoint(s.controller.joints)] = s.initial_neck;
+  return joints;
+}
 
 std::string jsonNumber(double v) {
   if (!std::isfinite(v)) return "null";
@@ -83,8 +89,9 @@ Simulator::Simulator(const Scenario& scenario, const std::string& strategy, uint
       source_world_(sourcePosition(scenario, rng_)),
       hrtf_(HrtfSet::load(scenario.hrtf_path, scenario.hrtf_grid_step_deg, scenario.sample_rate)),
       filter_(scenario.filter),
-      controller_(withStrategy(scenario.controller, strategy)),
-      neck_(scenario.initial_neck, scenario.kinematics.neck_time_constant_s, scenario.controller.limits),
+      controller_(withStrategy(scenario.controller, strategy),
+                  ItdModel(fitItdModel(hrtf_, scenario.likelihood.band_low_hz, scenario.likelihood.band_high_hz).params)),
+      joints_(scenario.controller.joints, initialJoints(scenario), scenario.kinematics.neck_time_constant_s),
       base_(scenario.initial_base, scenario.kinematics, rng_) {
   estimator_ = std::make_unique<AzimuthEstimator>(hrtf_, scenario.sample_rate, scenario.likelihood);
   RendererParams rp;
@@ -113,7 +120,10 @@ Summary Simulator::run(const StepCallback& on_step) {
   sum.seed = seed_;
   sum.duration_s = steps * filter_period_;
   sum.source_world = source_world_;
-  const Eigen::Vector2d first = headOf(base_.pose(), neck_.angle()).inverseTransform(source_world_);
+  // The head pose from the joint chain on the (true or odometric) base pose.
+  auto headOf = [this](const Pose2& base) { return headFromJoints(base, scenario_.controller.joints, joints_.state()); };
+  const std::size_t yaw = yawJoint(scenario_.controller.joints);
+  const Eigen::Vector2d first = headOf(base_.pose()).inverseTransform(source_world_);
   sum.source_range = first.norm();
   sum.source_azimuth = std::atan2(first.y(), first.x());
 
@@ -121,14 +131,14 @@ Summary Simulator::run(const StepCallback& on_step) {
   StepRecord rec;
   double last_bad = 0.0;
   for (int k = 0; k < steps; ++k) {
-    const Pose2 head0 = headOf(base_.pose(), neck_.angle());
-    const Pose2 odom0 = headOf(base_.odometry(), neck_.angle());  // neck encoder: exact
+    const Pose2 head0 = headOf(base_.pose());
+    const Pose2 odom0 = headOf(base_.odometry());  // joint encoders: exact
     for (int i = 0; i < kSubsteps; ++i) {
-      neck_.step(command.neck_velocity, filter_period_ / kSubsteps);
+      joints_.step(command.joints, filter_period_ / kSubsteps);
       base_.step(command, filter_period_ / kSubsteps);
     }
-    const Pose2 head1 = headOf(base_.pose(), neck_.angle());
-    const Pose2 odom1 = headOf(base_.odometry(), neck_.angle());
+    const Pose2 head1 = headOf(base_.pose());
+    const Pose2 odom1 = headOf(base_.odometry());
 
     renderer_->render(head0.inverseTransform(source_world_), head1.inverseTransform(source_world_), audio_.data(),
                       frames);
@@ -138,11 +148,11 @@ Summary Simulator::run(const StepCallback& on_step) {
       approximateLikelihood(w.azimuth, w.log_likelihood, scenario_.filter.likelihood, mixture_);
       filter_.update(mixture_);
     }
-    if ((k + 1) % control_every_ == 0) command = controller_.step(filter_.hypotheses(), neck_.angle());
+    if ((k + 1) % control_every_ == 0) command = controller_.step(filter_.hypotheses(), joints_.state());
 
     rec.t = (k + 1) * filter_period_;
     rec.head = head1;
-    rec.neck = neck_.angle();
+    rec.neck = joints_.state().position[yaw];
     rec.source_in_head = head1.inverseTransform(source_world_);
     rec.active = w.active;
     rec.initialised = filter_.initialised();

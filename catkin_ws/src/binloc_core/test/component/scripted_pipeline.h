@@ -19,8 +19,16 @@ struct Script {
   std::vector<int> nan_posterior_at;               // filter steps (1-based) whose entropy is NaN
   int estimates = 0, filter_resets = 0, control_resets = 0, controls = 0;
   std::string strategy;
-  double last_neck_angle = 0.0;
+  JointArray last_joints;     // the joint state the last control step was given
+  double last_neck_angle = 0.0;  // its neck_joint's position
 };
+
+/// A joint state of the default head: `neck_joint` at q.
+inline JointArray neckJoint(double q) {
+  JointArray a;
+  a.add("neck_joint", q);
+  return a;
+}
 
 class ScriptedPipeline : public Pipeline {
  public:
@@ -62,13 +70,16 @@ class ScriptedPipeline : public Pipeline {
   }
   void resetFilter() override { ++s_.filter_resets; }
   void selectStrategy(const char* name) override { s_.strategy = name; }
-  void control(double neck_angle, CommandPort& out) override {
+  void control(const JointArray& joints, CommandPort& out) override {
     ++s_.controls;
-    s_.last_neck_angle = neck_angle;
+    s_.last_joints = joints;
+    const int neck = joints.find("neck_joint");
+    s_.last_neck_angle = neck >= 0 ? joints.position[neck] : 0.0;
     out.base_vx = 0.1;
     out.base_vy = 0.0;
     out.base_wz = 0.0;
-    out.neck_velocity = 0.2;
+    out.joints = JointArray{};
+    out.joints.add("neck_joint", 0.0, 0.2);
   }
   void resetControl() override { ++s_.control_resets; }
 

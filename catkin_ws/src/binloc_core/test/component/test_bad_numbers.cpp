@@ -86,13 +86,13 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
 }
 
 TEST_F(ComponentTest, NonFinitePosesAndNeckAnglesAreIgnored) {
-  component->setNeck(0.25, false, "");
+  component->setJoints(neckJoint(0.25), false, "");
   cycle();
   localize(-1000.0);
   // A NaN pose newer than the next chunks would, if kept, be interpolated into every window.
   component->pushPose({0.06, Pose2{std::nan(""), 0.0, 0.0}});
   component->pushPose({std::nan(""), Pose2{}});
-  component->setNeck(std::nan(""), false, "");
+  component->setJoints(neckJoint(std::nan("")), false, "");
   for (int i = 0; i < 8; ++i) cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().nonfinite_inputs, 3u);
@@ -101,9 +101,26 @@ TEST_F(ComponentTest, NonFinitePosesAndNeckAnglesAreIgnored) {
   EXPECT_EQ(script.last_neck_angle, 0.25) << "the controller got the last finite neck angle";
   for (const Pose2& m : script.motions) EXPECT_TRUE(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.yaw));
   // The angle is ignored, not the drive's fault state that came with it.
-  component->setNeck(std::nan(""), true, "EMCY 0x8611 following error");
+  component->setJoints(neckJoint(std::nan("")), true, "EMCY 0x8611 following error");
   cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().nonfinite_inputs, 4u);
   EXPECT_TRUE(component->statePort().front().neck_fault);
+}
+
+TEST_F(ComponentTest, ANonFiniteJointKeepsItsLastAngleAndTheOthersMoveOn) {
+  JointArray pan_tilt;
+  pan_tilt.add("neck_joint", 0.25);
+  pan_tilt.add("tilt", -0.1);
+  component->setJoints(pan_tilt, false, "");
+  cycle();
+  localize(-1000.0);
+  pan_tilt.position = {0.5, std::nan("")};
+  component->setJoints(pan_tilt, false, "");
+  for (int i = 0; i < 4; ++i) cycle();
+  ASSERT_TRUE(component->statePort().fetch());
+  EXPECT_EQ(component->statePort().front().nonfinite_inputs, 1u);
+  ASSERT_EQ(script.last_joints.count, 2u);
+  EXPECT_EQ(script.last_joints.position[script.last_joints.find("neck_joint")], 0.5);
+  EXPECT_EQ(script.last_joints.position[script.last_joints.find("tilt")], -0.1);
 }

@@ -27,7 +27,8 @@ TEST_F(ComponentTest, LocalizeSucceedsOnceTheEntropyFallsBelowTheThreshold) {
   // The stop codel leaves the zero command on the command port.
   ASSERT_TRUE(component->commandPort().fetch());
   EXPECT_FALSE(component->commandPort().front().moving);
-  EXPECT_EQ(component->commandPort().front().neck_velocity, 0.0);
+  // No joint was commanded or measured: the zero command names none.
+  EXPECT_EQ(component->commandPort().front().joints.count, 0u);
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().codel, CodelState::ether);
 }
@@ -40,7 +41,9 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   const CommandPort& cmd = component->commandPort().front();
   EXPECT_TRUE(cmd.moving);
   EXPECT_EQ(cmd.base_vx, 0.1);
-  EXPECT_EQ(cmd.neck_velocity, 0.2);
+  ASSERT_EQ(cmd.joints.count, 1u);
+  EXPECT_STREQ(cmd.joints.nameOf(0), "neck_joint");
+  EXPECT_EQ(cmd.joints.velocity[0], 0.2);
   EXPECT_STREQ(cmd.strategy, "info_gradient");
   EXPECT_GT(cmd.header.audio_arrival_ns, 0);
   ASSERT_TRUE(component->statePort().fetch());
@@ -49,6 +52,15 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   EXPECT_EQ(s.task_count, 2u);
   EXPECT_STREQ(s.tasks[0].name, "filter");
   EXPECT_STREQ(s.tasks[1].name, "control");
+  // Stopped, the command is zero for the joint it moved, by name.
+  component->interruptLocalize(0);
+  for (int i = 0; i < 3; ++i) cycle();
+  ASSERT_TRUE(component->commandPort().fetch());
+  const CommandPort& stop = component->commandPort().front();
+  EXPECT_FALSE(stop.moving);
+  ASSERT_EQ(stop.joints.count, 1u);
+  EXPECT_STREQ(stop.joints.nameOf(0), "neck_joint");
+  EXPECT_EQ(stop.joints.velocity[0], 0.0);
 }
 
 TEST_F(ComponentTest, TheFilterIsGivenTheHeadMotionBetweenTheWindowTimes) {
@@ -130,7 +142,7 @@ TEST_F(ComponentTest, ANeckFaultRaisesNeckFault) {
   cycle();
   localize(0.1);
   cycle();
-  component->setNeck(0.3, true, "EMCY 0x8611 following error");
+  component->setJoints(neckJoint(0.3), true, "EMCY 0x8611 following error");
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
   EXPECT_EQ(event.exception.code, ExceptionCode::e_neck_fault);

@@ -8,21 +8,42 @@
 
 using namespace binloc;
 
-TEST(NeckDrive, FirstOrderResponseWithinLimits) {
-  MotionLimits lim;
+TEST(JointDrives, FirstOrderResponseWithinLimits) {
+  const JointSpec spec;  // the default neck_joint
   const double tau = 0.05, dt = 0.001;
-  NeckDrive neck(0.0, tau, lim);
-  for (int k = 0; k < 50; ++k) neck.step(0.5, dt);  // t = tau
-  EXPECT_NEAR(neck.velocity(), 0.5 * (1 - std::exp(-1.0)), 1e-6);
-  for (int k = 0; k < 500; ++k) neck.step(0.5, dt);
-  EXPECT_NEAR(neck.velocity(), 0.5 * (1 - std::exp(-11.0)), 1e-6);  // t = 11 tau
+  JointDrives drives({spec}, JointArray{}, tau);
+  JointArray command;
+  command.add("neck_joint", 0.0, 0.5);
+  for (int k = 0; k < 50; ++k) drives.step(command, dt);  // t = tau
+  EXPECT_NEAR(drives.state().velocity[0], 0.5 * (1 - std::exp(-1.0)), 1e-6);
+  for (int k = 0; k < 500; ++k) drives.step(command, dt);
+  EXPECT_NEAR(drives.state().velocity[0], 0.5 * (1 - std::exp(-11.0)), 1e-6);  // t = 11 tau
   // Commands beyond the speed limit are capped; the joint stops at its limit.
+  command.velocity[0] = 10.0;
   for (int k = 0; k < 20000; ++k) {
-    neck.step(10.0, dt);
-    EXPECT_LE(neck.velocity(), lim.max_neck_speed + 1e-12);
-    EXPECT_LE(neck.angle(), lim.neck_max + 1e-12);
+    drives.step(command, dt);
+    EXPECT_LE(drives.state().velocity[0], spec.max_speed + 1e-12);
+    EXPECT_LE(drives.state().position[0], spec.max + 1e-12);
   }
-  EXPECT_DOUBLE_EQ(neck.angle(), lim.neck_max);
+  EXPECT_DOUBLE_EQ(drives.state().position[0], spec.max);
+}
+
+TEST(JointDrives, EachJointFollowsItsOwnCommandByName) {
+  // Pan-tilt: the tilt starts at 0.2 and is commanded nothing (holds), the pan follows its
+  // velocity; commands for joints the head does not have are ignored.
+  const std::vector<JointSpec> pan_tilt{{"pan", JointAxis::Yaw, -2, 2, 1}, {"tilt", JointAxis::Pitch, -0.5, 0.5, 1}};
+  JointArray initial;
+  initial.add("tilt", 0.2);
+  JointDrives drives(pan_tilt, initial, 0.0);
+  JointArray command;
+  command.add("wheel", 0.0, 3.0);
+  command.add("pan", 0.0, 0.4);
+  for (int k = 0; k < 10; ++k) drives.step(command, 0.1);
+  ASSERT_EQ(drives.state().count, 2u);
+  EXPECT_STREQ(drives.state().nameOf(0), "pan");
+  EXPECT_NEAR(drives.state().position[0], 0.4, 1e-12);
+  EXPECT_EQ(drives.state().position[1], 0.2);
+  EXPECT_EQ(drives.state().velocity[1], 0.0);
 }
 
 TEST(MobileBase, HolonomicAndDifferentialKinematics) {

@@ -63,6 +63,7 @@ int main(int argc, char** argv) {
   try {
     const Scenario scenario = loadScenario(scenario_path);
     Simulator sim(scenario, strategy, static_cast<uint64_t>(seed));
+    const std::size_t yaw = yawJoint(scenario.controller.joints);  // the CSV's neck
     std::ofstream out(out_path);
     if (!out) fail("cannot write " + out_path);
     out << "t,head_x,head_y,head_yaw,neck,source_x_head,source_y_head,active,hypotheses,x_head,y_head,cov_xx,"
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
           << csvNumber(rad2deg(r.azimuth_error)) << ',' << csvNumber(r.range_error) << ','
           << (r.front_back_correct ? 1 : 0) << ',' << csvNumber(r.command.base_vx) << ','
           << csvNumber(r.command.base_vy) << ',' << csvNumber(r.command.base_wz) << ','
-          << csvNumber(r.command.neck_velocity) << '\n';
+          << csvNumber(r.command.joints.velocity[yaw]) << '\n';
       if (!hyp.is_open()) return;
       const Eigen::Matrix2d rot = r.head.rotation();
       const Mixture& m = filter.hypotheses();

@@ -75,8 +75,10 @@ class Component : private ActivityCodels {
   void commitAudio();
   /// Head pose in odom at a time (from tf). False when the hand-off is full.
   bool pushPose(const StampedPose& pose);
-  /// Neck joint state and fault (from the neck driver); any thread, latest value wins.
-  void setNeck(double position, bool fault, const char* detail);
+  /// The head's joint state (positions by name) and the drive fault (from the neck driver); any
+  /// thread, latest value wins. Non-finite positions are counted and their joints keep their
+  /// last finite position.
+  void setJoints(const JointArray& joints, bool fault, const char* detail);
 
   // ---- services (any non-real-time thread) ----
   /// Validates and queues a Localize request; returns its instance id (> 0), or 0 with `error`
@@ -113,7 +115,7 @@ class Component : private ActivityCodels {
     Attributes attrs;
   };
   struct NeckInput {
-    double position = 0.0;
+    JointArray joints;
     bool fault = false;
     char detail[Exception::kDetailSize] = {0};
   };

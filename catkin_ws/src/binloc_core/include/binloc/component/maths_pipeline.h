@@ -45,7 +45,7 @@ class MathsPipeline : public Pipeline {
   void filter(const Pose2& head_motion, double dt, const LikelihoodPort& likelihood, PosteriorPort& out) override;
   void resetFilter() override { filter_.reset(); }
   void selectStrategy(const char* name) override { controller_.setStrategy(name); }
-  void control(double neck_angle, CommandPort& out) override;
+  void control(const JointArray& joints, CommandPort& out) override;
   void resetControl() override { controller_.reset(); }
 
   const GmSrUkf& gmSrUkf() const { return filter_; }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "binloc/common/joints.h"
 #include "binloc/common/pose2.h"
 #include "binloc/component/ports.h"
 
@@ -36,8 +37,8 @@ class Pipeline {
   /// Selects a strategy by name (one of strategies()).
   virtual void selectStrategy(const char* name) = 0;
   /// Stage 3: the command for the next control period, from the current posterior;
-  /// `neck_angle` is the neck joint position (rad). Fills `out` except its header.
-  virtual void control(double neck_angle, CommandPort& out) = 0;
+  /// `joints` is the head's joint state (positions, rad). Fills `out` except its header.
+  virtual void control(const JointArray& joints, CommandPort& out) = 0;
   /// Forgets the controller's memory (previous command, for the acceleration limits).
   virtual void resetControl() = 0;
 };

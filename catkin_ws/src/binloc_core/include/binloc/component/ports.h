@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "binloc/common/joints.h"
 #include "binloc/common/pose2.h"
 #include "binloc/component/exception.h"
 #include "binloc/component/task_stats.h"
@@ -65,11 +66,12 @@ struct PosteriorPort {
 /// covariance, entropy, azimuth, range, head pose) is finite.
 bool allFinite(const PosteriorPort& port);
 
-/// Stage 3 output (the base twist for /cmd_vel and the neck velocity for neck/command).
+/// Stage 3 output (the base twist for /cmd_vel and the joints' velocities for neck/command).
 struct CommandPort {
   PortHeader header;
   bool moving = false;  // false: the zero command that stops the motion
-  double base_vx = 0.0, base_vy = 0.0, base_wz = 0.0, neck_velocity = 0.0;
+  double base_vx = 0.0, base_vy = 0.0, base_wz = 0.0;
+  JointArray joints;    // velocity per joint of the head, rad/s (position unused)
   char strategy[kNameSize] = {0};
 };
 
@@ -92,7 +94,7 @@ struct StatePort {
   std::uint64_t nonfinite_chunks = 0, nonfinite_samples = 0;  // audio chunks holding NaN/Inf samples
   std::uint64_t nonfinite_windows = 0;  // windows stage 1 refused: they held non-finite samples
   std::uint64_t silent_windows = 0;     // windows stage 1 refused: digital silence, or nothing in its band
-  std::uint64_t nonfinite_inputs = 0;   // head poses or neck positions that were not finite: ignored
+  std::uint64_t nonfinite_inputs = 0;   // head poses or joint positions that were not finite: ignored
   std::uint64_t posterior_rejections = 0;  // non-finite posteriors: not published, filter reset
   FilterHealth filter;                  // the filter's own numerical faults
   double audio_age = 0.0;               // s since the newest chunk arrived (-1: none yet)

@@ -1,9 +1,12 @@
 #pragma once
-// Simulated actuators: the neck joint (a velocity-controlled drive with a first-order response,
-// speed and position limits) and the mobile base (holonomic or differential, executing its
+// Simulated actuators: the head's joints (each a velocity-controlled drive with a first-order
+// response, speed and position limits) and the mobile base (holonomic or differential, executing its
 // twist with a relative velocity error), plus the odometry that the filter is given, which
 // drifts from the truth as a random walk in the distance travelled and the angle turned.
 #include <random>
+#include <vector>
+
+#include "binloc/common/joints.h"
 
 #include "binloc/common/pose2.h"
 #include "binloc/control/command_shaping.h"
@@ -11,17 +14,20 @@
 
 namespace binloc {
 
-class NeckDrive {
+class JointDrives {
  public:
-  NeckDrive(double angle, double time_constant_s, const MotionLimits& limits);
-  /// Tracks the velocity command over dt; stops at the joint limits.
-  void step(double velocity_command, double dt);
-  double angle() const { return angle_; }
-  double velocity() const { return velocity_; }
+  /// One drive per joint of `joints`, starting at `initial`'s positions (by name; absent: 0).
+  JointDrives(const std::vector<JointSpec>& joints, const JointArray& initial, double time_constant_s);
+  /// Each drive tracks its joint's velocity command in `command` (by name; absent: 0) over dt,
+  /// capped at its speed limit; it stops at its joint limits.
+  void step(const JointArray& command, double dt);
+  /// Positions and velocities in the order of `joints`.
+  const JointArray& state() const { return state_; }
 
  private:
-  double angle_, velocity_ = 0.0, time_constant_;
-  MotionLimits limits_;
+  std::vector<JointSpec> joints_;
+  JointArray state_;
+  double time_constant_;
 };
 
 class MobileBase {

@@ -59,7 +59,7 @@ struct Scenario {
   SignalSpec signal;
   double snr_db = 20.0;
   Pose2 initial_base;               ///< world
-  double initial_neck = 0.0;        ///< rad
+  double initial_neck = 0.0;        ///< rad, the yaw joint (the other joints start at 0)
   KinematicsSpec kinematics;
   LikelihoodParams likelihood;
   FilterParams filter;

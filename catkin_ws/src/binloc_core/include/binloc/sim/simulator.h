@@ -30,7 +30,7 @@ namespace binloc {
 struct StepRecord {
   double t = 0.0;                  ///< s, end of the window
   Pose2 head;                      ///< true head pose, world
-  double neck = 0.0;               ///< rad
+  double neck = 0.0;               ///< rad, the yaw joint
   Eigen::Vector2d source_in_head;  ///< truth
   bool active = false;             ///< stage 1 declared the window active
   bool initialised = false;        ///< the filter has a posterior
@@ -89,7 +89,7 @@ class Simulator {
   std::unique_ptr<BinauralRenderer> renderer_;
   GmSrUkf filter_;
   Controller controller_;
-  NeckDrive neck_;
+  JointDrives joints_;
   MobileBase base_;
   double filter_period_ = 0.0;
   int control_every_ = 1;
