@@ -7,6 +7,7 @@
 #include <geometry_msgs/Twist.h>
 #include <tf2/utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -80,7 +81,7 @@ void BinlocNodelet::onInit() {
   pnh.param("odom_frame", frames_.odom, frames_.odom);
   pnh.param("head_frame", frames_.head, frames_.head);
   pnh.param("source_frame", frames_.source, frames_.source);
-  pnh.param("neck_joint", neck_joint_, std::string("neck_joint"));
+  for (const binloc::JointSpec& j : maths.control.joints) joint_names_.push_back(j.name);
   pnh.param("neck_diagnostic", neck_diagnostic_, std::string("neck"));
   RealtimeOptions rt;
   pnh.param("fifo_priority", rt.fifo_priority, rt.fifo_priority);
@@ -237,17 +238,24 @@ void BinlocNodelet::pushHeadPose(const ros::Time& stamp) {
 }
 
 void BinlocNodelet::jointStateCallback(const sensor_msgs::JointState::ConstPtr& msg) {
-  std::size_t i = 0;
-  while (i < msg->name.size() && msg->name[i] != neck_joint_) ++i;
-  if (i == msg->name.size()) i = 0;  // a single-joint message without our name: its only joint
-  if (i >= msg->position.size()) return;
+  // The head's joints (controller.joints) by name; a driver may publish them in several
+  // messages, each updating its own joints. Other joints are not the component's business.
+  bool ours = false;
   {
     std::lock_guard<std::mutex> lock(neck_mutex_);
-    neck_position_ = msg->position[i];
-    neck_velocity_ = i < msg->velocity.size() ? msg->velocity[i] : 0.0;
-    component_->setNeck(neck_position_, neck_fault_, neck_state_.c_str());
+    for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
+      if (std::find(joint_names_.begin(), joint_names_.end(), msg->name[i]) == joint_names_.end()) continue;
+      const double velocity = i < msg->velocity.size() ? msg->velocity[i] : 0.0;
+      int k = joint_state_.find(msg->name[i].c_str());
+      if (k < 0 && joint_state_.add(msg->name[i].c_str())) k = static_cast<int>(joint_state_.count) - 1;
+      if (k < 0) continue;  // not reached: controller.joints fit the array (validateJoints)
+      joint_state_.position[k] = msg->position[i];
+      joint_state_.velocity[k] = velocity;
+      ours = true;
+    }
+    if (ours) component_->setJoints(joint_state_, neck_fault_, neck_state_.c_str());
   }
-  publishNeckLcm();
+  if (ours) publishNeckLcm();
 }
 
 void BinlocNodelet::diagnosticsCallback(const diagnostic_msgs::DiagnosticArray::ConstPtr& msg) {
@@ -256,7 +264,7 @@ void BinlocNodelet::diagnosticsCallback(const diagnostic_msgs::DiagnosticArray::
     std::lock_guard<std::mutex> lock(neck_mutex_);
     neck_fault_ = s.level >= diagnostic_msgs::DiagnosticStatus::ERROR;
     neck_state_ = s.name + ": " + s.message;
-    component_->setNeck(neck_position_, neck_fault_, neck_state_.c_str());
+    component_->setJoints(joint_state_, neck_fault_, neck_state_.c_str());
   }
 }
 
@@ -423,8 +431,7 @@ void BinlocNodelet::publishCommand(const CommandPort& port) {
   cmd_vel_pub_.publish(twist);
   binloc_msgs::NeckCommand neck;
   neck.header.stamp = ros::Time::now();
-  neck.mode = binloc_msgs::NeckCommand::VELOCITY;
-  neck.velocity = port.neck_velocity;
+  toMsg(port, neck);
   neck_pub_.publish(neck);
   if (lcm_) {
     binloc_lcm::motion_command_t lcm_msg;
@@ -448,8 +455,10 @@ void BinlocNodelet::publishNeckLcm() {
   {
     std::lock_guard<std::mutex> lock(neck_mutex_);
     msg.utime = static_cast<int64_t>(std::llround(ros::WallTime::now().toSec() * 1e6));
-    msg.position = neck_position_;
-    msg.velocity = neck_velocity_;
+    msg.joint_count = static_cast<int32_t>(joint_state_.count);
+    msg.name = jointNames(joint_state_);
+    msg.position.assign(joint_state_.position.begin(), joint_state_.position.begin() + joint_state_.count);
+    msg.velocity.assign(joint_state_.velocity.begin(), joint_state_.velocity.begin() + joint_state_.count);
     msg.drive_state = neck_state_;
     msg.fault = neck_fault_;
   }

@@ -90,10 +90,11 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::map<std::uint32_t, Server::GoalHandle> goals_;
   std::map<std::uint32_t, std::string> cancel_reasons_;
 
-  // neck input (joint_states and the drive's diagnostics)
-  std::string neck_joint_, neck_diagnostic_;
+  // joint input (joint_states of the head's joints, controller.joints, and the drive's diagnostics)
+  std::vector<std::string> joint_names_;
+  std::string neck_diagnostic_;
   std::mutex neck_mutex_;
-  double neck_position_ = 0.0, neck_velocity_ = 0.0;
+  binloc::JointArray joint_state_;
   bool neck_fault_ = false;
   std::string neck_state_ = "unknown";
 

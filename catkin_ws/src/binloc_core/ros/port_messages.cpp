@@ -159,13 +159,28 @@ void toLcm(const PosteriorPort& port, binloc_lcm::posterior_t& msg) {
   msg.front_back_resolved = port.front_back_resolved;
 }
 
+std::vector<std::string> jointNames(const binloc::JointArray& joints) {
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i < joints.count; ++i) names.emplace_back(joints.nameOf(i));
+  return names;
+}
+
 void toLcm(const CommandPort& port, binloc_lcm::motion_command_t& msg) {
   msg.utime = static_cast<int64_t>(std::llround(ros::WallTime::now().toSec() * 1e6));
   msg.base_vx = port.base_vx;
   msg.base_vy = port.base_vy;
   msg.base_wz = port.base_wz;
-  msg.neck_velocity = port.neck_velocity;
+  msg.joint_count = static_cast<int32_t>(port.joints.count);
+  msg.joint_name = jointNames(port.joints);
+  msg.joint_velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
   msg.strategy = port.strategy;
+}
+
+void toMsg(const CommandPort& port, binloc_msgs::NeckCommand& msg) {
+  msg.name = jointNames(port.joints);
+  msg.mode.assign(port.joints.count, binloc_msgs::NeckCommand::VELOCITY);
+  msg.velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
+  msg.position.assign(port.joints.count, 0.0);  // not used in VELOCITY mode
 }
 
 Ellipse probabilityEllipse(const double cov[4], double mass) {

@@ -5,11 +5,13 @@
 #include <binloc_lcm/posterior_t.hpp>
 #include <binloc_msgs/AzimuthLikelihood.h>
 #include <binloc_msgs/ComponentState.h>
+#include <binloc_msgs/NeckCommand.h>
 #include <binloc_msgs/Posterior.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <deque>
 #include <string>
+#include <vector>
 
 #include "binloc/component/ports.h"
 
@@ -28,6 +30,10 @@ void toMsg(const binloc::component::StatePort& port, binloc_msgs::ComponentState
 
 void toLcm(const binloc::component::PosteriorPort& port, binloc_lcm::posterior_t& msg);
 void toLcm(const binloc::component::CommandPort& port, binloc_lcm::motion_command_t& msg);
+/// The command port's joints as a NeckCommand (VELOCITY for each); the header is the caller's.
+void toMsg(const binloc::component::CommandPort& port, binloc_msgs::NeckCommand& msg);
+/// The joints' names, in order.
+std::vector<std::string> jointNames(const binloc::JointArray& joints);
 
 /// The rviz picture of a posterior: the head, each hypothesis's 99% ellipse shaded by its weight,
 /// the moment-matched estimate, the head's path (odom) and the entropy as text.

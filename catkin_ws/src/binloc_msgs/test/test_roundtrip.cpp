@@ -5,6 +5,7 @@
 #include <binloc_msgs/AzimuthLikelihood.h>
 #include <binloc_msgs/BinauralAudio.h>
 #include <binloc_msgs/LocalizeAction.h>
+#include <binloc_msgs/NeckCommand.h>
 #include <binloc_msgs/Posterior.h>
 #include <binloc_msgs/SetStrategy.h>
 
@@ -163,23 +164,45 @@ TEST(LcmRoundTrip, Posterior) {
 TEST(LcmRoundTrip, CommandAndNeck) {
   binloc_lcm::motion_command_t c;
   c.utime = 5;
-  c.base_vx = 0.1; c.base_vy = -0.2; c.base_wz = 0.3; c.neck_velocity = -0.4;
+  c.base_vx = 0.1; c.base_vy = -0.2; c.base_wz = 0.3;
+  c.joint_count = 2;
+  c.joint_name = {"pan", "tilt"};
+  c.joint_velocity = {-0.4, 0.0};
   c.strategy = "info_gradient";
   const auto d = lcmRoundTrip(c);
   EXPECT_EQ(d.base_vy, -0.2);
-  EXPECT_EQ(d.neck_velocity, -0.4);
+  EXPECT_EQ(d.joint_name, c.joint_name);
+  EXPECT_EQ(d.joint_velocity, c.joint_velocity);
   EXPECT_EQ(d.strategy, "info_gradient");
 
   binloc_lcm::neck_state_t n;
-  n.utime = 6; n.position = 0.5; n.velocity = -0.1; n.drive_state = "OPERATION_ENABLED"; n.fault = false;
+  n.utime = 6; n.joint_count = 1; n.name = {"neck_joint"}; n.position = {0.5}; n.velocity = {-0.1};
+  n.drive_state = "OPERATION_ENABLED"; n.fault = false;
   const auto m = lcmRoundTrip(n);
-  EXPECT_EQ(m.position, 0.5);
+  EXPECT_EQ(m.name, n.name);
+  EXPECT_EQ(m.position, n.position);
   EXPECT_EQ(m.drive_state, "OPERATION_ENABLED");
+}
+
+TEST(RosRoundTrip, NeckCommandCarriesOneEntryPerJoint) {
+  binloc_msgs::NeckCommand c;
+  c.header.stamp = ros::Time(3, 4);
+  c.name = {"pan", "tilt"};
+  c.mode = {binloc_msgs::NeckCommand::VELOCITY, binloc_msgs::NeckCommand::POSITION};
+  c.velocity = {0.25, 0.0};
+  c.position = {0.0, -0.3};
+  const auto d = rosRoundTrip(c);
+  EXPECT_EQ(d.header.stamp, c.header.stamp);
+  EXPECT_EQ(d.name, c.name);
+  EXPECT_EQ(d.mode, c.mode);
+  EXPECT_EQ(d.velocity, c.velocity);
+  EXPECT_EQ(d.position, c.position);
 }
 
 TEST(LcmRoundTrip, TruncatedBufferIsRejected) {
   binloc_lcm::neck_state_t n;
-  n.utime = 6; n.position = 0.5; n.velocity = -0.1; n.drive_state = "FAULT"; n.fault = true;
+  n.utime = 6; n.joint_count = 1; n.name = {"neck_joint"}; n.position = {0.5}; n.velocity = {-0.1};
+  n.drive_state = "FAULT"; n.fault = true;
   std::vector<uint8_t> buffer(n.getEncodedSize());
   n.encode(buffer.data(), 0, buffer.size());
   binloc_lcm::neck_state_t out;

@@ -28,6 +28,7 @@
 #include <mutex>
 #include <vector>
 
+#include "binloc/common/joints.h"
 #include "binloc/common/pose2.h"
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/render/binaural_renderer.h"
@@ -80,10 +81,18 @@ class World {
   }
   void neck(const binloc_msgs::NeckCommand::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
-    neck_rate_ = msg->mode == binloc_msgs::NeckCommand::VELOCITY ? msg->velocity : 0.0;
+    // The default head's one joint, by name (joints as data).
+    const auto it = std::find(msg->name.begin(), msg->name.end(), "neck_joint");
+    const std::size_t i = static_cast<std::size_t>(it - msg->name.begin());
+    if (it == msg->name.end() || i >= msg->mode.size() || i >= msg->velocity.size()) return;
+    neck_rate_ = msg->mode[i] == binloc_msgs::NeckCommand::VELOCITY ? msg->velocity[i] : 0.0;
   }
 
-  binloc::Pose2 head() const { return base_.compose({0.0, 0.0, neck_angle_}); }
+  binloc::Pose2 head() const {
+    binloc::JointArray state;
+    state.add("neck_joint", neck_angle_);
+    return binloc::headFromJoints(base_, {binloc::JointSpec{}}, state);
+  }
 
   void tick(const ros::WallTimerEvent&) {
     if (!started_) {

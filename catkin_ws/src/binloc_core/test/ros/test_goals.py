@@ -55,7 +55,8 @@ class GoalsTest(unittest.TestCase):
         self.assertTrue(self.twists and self.necks)
         last = self.twists[-1]
         self.assertEqual((last.linear.x, last.linear.y, last.angular.z), (0.0, 0.0, 0.0))
-        self.assertEqual(self.necks[-1].velocity, 0.0)
+        self.assertEqual(self.necks[-1].name, ['neck_joint'])
+        self.assertEqual(list(self.necks[-1].velocity), [0.0])
 
     def test_1_second_goal_preempts_the_first_and_cancel_stops(self):
         first, second = self.client(), self.client()
@@ -63,7 +64,7 @@ class GoalsTest(unittest.TestCase):
         running = self.wait_running()
         rospy.sleep(0.5)
         # `rotation` turns the head: the neck takes the yaw rate.
-        self.assertTrue(any(n.velocity != 0.0 for n in self.necks[-5:]), 'rotation should move the neck')
+        self.assertTrue(any(v != 0.0 for n in self.necks[-5:] for v in n.velocity), 'rotation should move the neck')
         second.send_goal(LocalizeGoal(strategy='rotation', entropy_threshold=NEVER))
         self.assertEqual(self.wait_state(first, GoalStatus.PREEMPTED), GoalStatus.PREEMPTED)
         self.assertFalse(first.get_result().success)

@@ -7,15 +7,17 @@
 //   odometry (a seeded random walk in the distance travelled and the angle turned, like wheel
 //   odometry) and map -> odom absorbs the drift, so that map -> base_link is the true pose,
 // - holds the source (a fixed point in map) and publishes it, and its position in the TRUE head
-//   frame (base truth * neck mount * the simulated drive's true angle) for the fake sound card.
+//   frame (base truth * neck mount * the joint chain at the drives' true angles) for the fake
+//   sound card.
 //
 // Parameters (private): rate (Hz, 100), base ("holonomic" | "differential"), x, y, yaw
 // (initial base pose in map), source_x, source_y (m, map), neck_x, neck_y (m, neck axis in
 // base_link), actuation_noise (relative std of the executed velocities, 0.02),
 // odometry_translation_std (m per sqrt(m) travelled, 0.0158), odometry_rotation_std (rad per
-// sqrt(rad) turned, 0.0158), seed (1), cmd_timeout (s, 0.5), tf_pause_s (s, 1.0).
-// Topics: in /cmd_vel (geometry_msgs/Twist), /sim/neck_truth (sensor_msgs/JointState, the drive's
-// true angle; 0 until it arrives), /sim/place_source (PointStamped, frame map: moves the source
+// sqrt(rad) turned, 0.0158), seed (1), cmd_timeout (s, 0.5), tf_pause_s (s, 1.0), yaw_joint
+// (neck_joint: the head's yaw joint; the head's other joints do not move it in the plane).
+// Topics: in /cmd_vel (geometry_msgs/Twist), /sim/neck_truth (sensor_msgs/JointState, the drives'
+// true angles by joint name; 0 until they arrive), /sim/place_source (PointStamped, frame map: moves the source
 // there; other frames are refused with a warning); out /sim/source (PointStamped, map),
 // /sim/source_in_head (PointStamped, frame head_truth), /sim/head_truth (PoseStamped, map), tf.
 // Service ~pause_tf (std_srvs/Trigger): fault injection, no tf for tf_pause_s (the world goes on
@@ -36,6 +38,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <random>
 
+#include "binloc/common/joints.h"
 #include "binloc/common/pose2.h"
 #include "binloc/sim/kinematics.h"
 
@@ -82,6 +85,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
     pnh.param("cmd_timeout", cmd_timeout_, 0.5);
     pnh.param("seed", seed, 1);
     pnh.param("tf_pause_s", tf_pause_s_, 1.0);
+    pnh.param("yaw_joint", chain_[0].name, chain_[0].name);
     if (!(rate > 0.0) || (base != "holonomic" && base != "differential") || spec.actuation_noise < 0.0 ||
         spec.odometry_translation_std < 0.0 || spec.odometry_rotation_std < 0.0 || !(cmd_timeout_ > 0.0) ||
         !(tf_pause_s_ >= 0.0)) {
@@ -149,15 +153,18 @@ class SimWorldNodelet : public nodelet::Nodelet {
   }
 
   void onNeckTruth(const sensor_msgs::JointState::ConstPtr& msg) {
-    if (msg->position.empty()) return;
     std::lock_guard<std::mutex> lock(mutex_);
-    neck_angle_ = msg->position[0];
+    for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
+      int k = joints_.find(msg->name[i].c_str());
+      if (k < 0 && joints_.add(msg->name[i].c_str())) k = static_cast<int>(joints_.count) - 1;
+      if (k >= 0) joints_.position[k] = msg->position[i];  // else: more joints than a head has
+    }
   }
 
   void step(const ros::TimerEvent&) {
     const ros::Time now = ros::Time::now();
     binloc::MotionCommand command;  // zero unless a fresh /cmd_vel holds
-    double neck = 0.0;
+    binloc::JointArray joints;
     bool tf_paused = false;
     Eigen::Vector2d source;
     {
@@ -169,7 +176,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
         command.base_vy = cmd_.linear.y;
         command.base_wz = cmd_.angular.z;
       }
-      neck = neck_angle_;
+      joints = joints_;
     }
     base_->step(command, dt_);
     const binloc::Pose2& truth = base_->pose();
@@ -181,7 +188,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
       broadcaster_->sendTransform(toTransform(odom, "odom", "base_link", now));
     }
 
-    const binloc::Pose2 head = truth.compose(neck_mount_).compose({0.0, 0.0, neck});
+    const binloc::Pose2 head = binloc::headFromJoints(truth.compose(neck_mount_), chain_, joints);
     geometry_msgs::PoseStamped head_msg;
     head_msg.header.stamp = now;
     head_msg.header.frame_id = "map";
@@ -206,7 +213,8 @@ class SimWorldNodelet : public nodelet::Nodelet {
   double cmd_timeout_ = 0.5, dt_ = 0.01, tf_pause_s_ = 1.0;
   std::mutex mutex_;  // guards the callbacks' state below, read by the step timer
   Eigen::Vector2d source_{2.0, 0.0};
-  double neck_angle_ = 0.0;
+  binloc::JointArray joints_;                            // the drives' true angles
+  std::vector<binloc::JointSpec> chain_{binloc::JointSpec{}};  // the yaw joint moves the head
   geometry_msgs::Twist cmd_;
   ros::Time cmd_stamp_, tf_resume_;
   ros::Publisher source_pub_, source_in_head_pub_, head_pub_;
