@@ -60,8 +60,7 @@ ItdFit fitItdModel(const HrtfSet& hrtf, double band_lo_hz, double band_hi_hz, co
   std::vector<double> broadband, band;
   for (size_t m = 0; m < az.size(); ++m) {
     broadband.push_back(hrtf.measuredItd(m));
-    const HrirPair h = hrtf.at(az[m]);  // the measurement itself
-    band.push_back(bandPhaseDelay(h.left, h.right, hrtf.sampleRate(), band_lo_hz, band_hi_hz));
+    band.push_back(bandPhaseDelay(hrtf.measuredLeft(m), hrtf.measuredRight(m), hrtf.sampleRate(), band_lo_hz, band_hi_hz));
   }
 
   ItdFit fit;

@@ -147,6 +147,8 @@ HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std:
   set.sample_rate_ = ring.sample_rate;
   set.taps_ = ring.taps;
   set.measured_range_ = ring.range;
+  set.measured_left_ = ring.left;
+  set.measured_right_ = ring.right;
 
   // Delay-aligned spectra on a 2x zero-padded DFT: shifting by up to taps samples never wraps
   // the response onto itself.

@@ -125,8 +125,8 @@ const ItdFit& kemarFit() {
 /// Band ITDs of a set's measured ring, as the fit sees them.
 std::vector<double> bandItds(const HrtfSet& set) {
   std::vector<double> out;
-  for (double az : set.measuredAzimuths()) {
-    const HrirPair h = set.at(az);
+  for (size_t m = 0; m < set.measuredAzimuths().size(); ++m) {
+    const HrirPair h = set.at(set.measuredAzimuths()[m]);  // the measurement, through the interpolation
     out.push_back(bandPhaseDelay(h.left, h.right, set.sampleRate(), kBandLo, kBandHi));
   }
   return out;
@@ -208,7 +208,7 @@ TEST(ItdFit, KemarFitReproducesTheDefaults) {
   const FitError fitted = fitError(fit.params, kemar().measuredAzimuths(), band, kemar().measuredRange());
   const FitError uncorrected =
       fitError(plainWoodworth(fit.params.head_radius), kemar().measuredAzimuths(), band, kemar().measuredRange());
-  EXPECT_NEAR(fitted.rms, fit.band_rms, 1e-12);
+  EXPECT_NEAR(fitted.rms, fit.band_rms, 1e-9);  // the fit reads the HRIRs as loaded, this test through at()
   EXPECT_LT(fitted.rms, 25e-6);
   EXPECT_LT(fitted.max, 50e-6);
   EXPECT_LT(fitted.rms, 0.8 * uncorrected.rms);

@@ -227,5 +227,33 @@ TEST(HrtfSet, HeldOutMeasurementsAreReproducedBetterThanByAveraging) {
 
 TEST(HrtfSetErrors, BadGridStep) { EXPECT_THROW(HrtfSet::load(kDefaultSofaPath, 7.0), std::invalid_argument); }
 
+TEST(HrtfSet, ASetBuiltFromTheFilesRingIsTheLoadedSet) {
+  // load() is readSofaRing() then fromRing(): a head a test builds goes the same way.
+  const HrirRing ring = readSofaRing(kDefaultSofaPath);
+  EXPECT_EQ(ring.azimuths.size(), 72u);
+  EXPECT_NEAR(ring.range, 1.4, 1e-6);
+  const HrtfSet built = HrtfSet::fromRing(ring, 1.0, "ring");
+  const HrtfSet& h = kemar();
+  ASSERT_EQ(built.size(), h.size());
+  for (size_t i = 0; i < h.size(); i += 7) EXPECT_EQ(built.itd(i), h.itd(i)) << i;
+  for (size_t m = 0; m < ring.azimuths.size(); ++m) EXPECT_EQ(h.measuredLeft(m), ring.left[m]) << m;
+  EXPECT_EQ(h.measuredRange(), ring.range);
+}
+
+TEST(HrtfSet, ARingThatIsNoHeadIsRefusedByName) {
+  HrirRing ring = readSofaRing(kDefaultSofaPath);
+  ring.range = 0.0;
+  try {
+    HrtfSet::fromRing(ring, 1.0, "my head");
+    FAIL() << "accepted a ring without a source distance";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("my head: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("source distance"), std::string::npos) << e.what();
+  }
+  ring = readSofaRing(kDefaultSofaPath);
+  ring.left[3].pop_back();
+  EXPECT_THROW(HrtfSet::fromRing(ring, 1.0, "short"), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace binloc

@@ -31,7 +31,8 @@ struct ItdFit {
 ///     frequency_factor in closed form (the model is linear in it), clamped to its physical
 ///     range [1, 1.5], against the ring's band ITDs (bandPhaseDelay over [band_lo_hz,
 ///     band_hi_hz], stage 1's band); the pair with the smaller rms wins.
-/// speed_of_sound is kept from `base`. About 10 ms for the 72-point KEMAR ring. Throws
+/// speed_of_sound is kept from `base`. 70 to 100 ms for the 72-point KEMAR ring (16 and 44.1 kHz),
+/// once at start-up. Throws
 /// std::invalid_argument naming the parameter when the fit is not a head (validate() fails).
 ItdFit fitItdModel(const HrtfSet& hrtf, double band_lo_hz, double band_hi_hz, const ItdModelParams& base = {});
 

@@ -88,6 +88,8 @@ class HrtfSet {
   /// Interaural time difference of measurement m, seconds (as itd()).
   double measuredItd(size_t m) const { return (measured_delay_[m][1] - measured_delay_[m][0]) / sample_rate_; }
   double measuredRange() const { return measured_range_; }  ///< m, source distance of the ring
+  const std::vector<float>& measuredLeft(size_t m) const { return measured_left_[m]; }   ///< HRIR as loaded
+  const std::vector<float>& measuredRight(size_t m) const { return measured_right_[m]; }
 
  private:
   HrtfSet() = default;
@@ -105,6 +107,7 @@ class HrtfSet {
   size_t aligned_fft_ = 0;
   std::vector<double> measured_az_;
   std::vector<std::array<double, 2>> measured_delay_;
+  std::vector<std::vector<float>> measured_left_, measured_right_;
   std::vector<std::array<std::vector<std::complex<double>>, 2>> measured_aligned_;
   /// Per pair (m, m+1) and ear: blend aligned remainders (true) or the responses (false).
   std::vector<std::array<bool, 2>> align_pair_;
