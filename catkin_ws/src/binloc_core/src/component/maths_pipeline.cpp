@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "binloc/component/track_port.h"
+#include "binloc/control/itd_fit.h"
 
 namespace binloc {
 namespace component {
@@ -14,7 +15,8 @@ MathsPipeline::MathsPipeline(const MathsConfig& config)
       hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
       chain_(hrtf_, config.likelihood, config.filter),
       filter_(chain_.filter()),
-      controller_(config.control) {
+      controller_(config.control, ItdModel(fitItdModel(hrtf_, config.likelihood.band_low_hz,
+                                                        config.likelihood.band_high_hz).params)) {
   if (hrtf_.size() > kMaxAzimuths) {
     throw std::invalid_argument("azimuth grid of " + std::to_string(hrtf_.size()) + " points exceeds the port's " +
                                 std::to_string(kMaxAzimuths) + "; use a coarser grid_step_deg");
@@ -59,12 +61,12 @@ void MathsPipeline::filter(double t, const Pose2& head_in_odom, PosteriorPort& o
   writeTrack(filter_, config_.front_back_resolved_weight, order_, out.tracks[0]);
 }
 
-void MathsPipeline::control(double neck_angle, CommandPort& out) {
-  const MotionCommand cmd = controller_.step(filter_.hypotheses(), neck_angle);
+void MathsPipeline::control(const JointArray& joints, CommandPort& out) {
+  const MotionCommand cmd = controller_.step(filter_.hypotheses(), joints);
   out.base_vx = cmd.base_vx;
   out.base_vy = cmd.base_vy;
   out.base_wz = cmd.base_wz;
-  out.neck_velocity = cmd.neck_velocity;
+  out.joints = cmd.joints;
 }
 
 }  // namespace component

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "binloc/control/itd_fit.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
 
@@ -47,7 +48,12 @@ ControllerParams withStrategy(ControllerParams p, const std::string& strategy) {
   return p;
 }
 
-Pose2 headOf(const Pose2& base, double neck) { return base.compose(Pose2{0.0, 0.0, neck}); }
+/// The head's joints at the start: the yaw joint at the scenario's neck angle, the others at 0.
+JointArray initialJoints(const Scenario& s) {
+  JointArray joints = jointArrayOf(s.controller.joints);
+  joints.position[yawJoint(s.controller.joints)] = s.initial_neck;
+  return joints;
+}
 
 std::string jsonNumber(double v) {
   if (!std::isfinite(v)) return "null";
@@ -82,8 +88,9 @@ Simulator::Simulator(const Scenario& scenario, const std::string& strategy, uint
       source_world_(sourcePosition(scenario, rng_)),
       hrtf_(HrtfSet::load(scenario.hrtf_path, scenario.hrtf_grid_step_deg, scenario.sample_rate)),
       chain_(hrtf_, scenario.likelihood, scenario.filter),
-      controller_(withStrategy(scenario.controller, strategy)),
-      neck_(scenario.initial_neck, scenario.kinematics.neck_time_constant_s, scenario.controller.limits),
+      controller_(withStrategy(scenario.controller, strategy),
+                  ItdModel(fitItdModel(hrtf_, scenario.likelihood.band_low_hz, scenario.likelihood.band_high_hz).params)),
+      joints_(scenario.controller.joints, initialJoints(scenario), scenario.kinematics.neck_time_constant_s),
       base_(scenario.initial_base, scenario.kinematics, rng_) {
   RendererParams rp;
   rp.snr_db = scenario.snr_db;
@@ -113,7 +120,10 @@ Summary Simulator::run(const StepCallback& on_step) {
   sum.seed = seed_;
   sum.duration_s = steps * filter_period_;
   sum.source_world = source_world_;
-  const Eigen::Vector2d first = headOf(base_.pose(), neck_.angle()).inverseTransform(source_world_);
+  // The head pose from the joint chain on the (true or odometric) base pose.
+  auto headOf = [this](const Pose2& base) { return headFromJoints(base, scenario_.controller.joints, joints_.state()); };
+  const std::size_t yaw = yawJoint(scenario_.controller.joints);
+  const Eigen::Vector2d first = headOf(base_.pose()).inverseTransform(source_world_);
   sum.source_range = first.norm();
   sum.source_azimuth = std::atan2(first.y(), first.x());
 
@@ -121,25 +131,25 @@ Summary Simulator::run(const StepCallback& on_step) {
   StepRecord rec;
   double last_bad = 0.0;
   for (int k = 0; k < steps; ++k) {
-    const Pose2 head0 = headOf(base_.pose(), neck_.angle());
+    const Pose2 head0 = headOf(base_.pose());
     Pose2 head_centre, odom_centre;
     double neck_centre = 0.0;
     for (int i = 0; i < kSubsteps; ++i) {
-      neck_.step(command.neck_velocity, filter_period_ / kSubsteps);
+      joints_.step(command.joints, filter_period_ / kSubsteps);
       base_.step(command, filter_period_ / kSubsteps);
       if (2 * (i + 1) == kSubsteps) {
-        neck_centre = neck_.angle();
-        head_centre = headOf(base_.pose(), neck_centre);
-        odom_centre = headOf(base_.odometry(), neck_centre);  // neck encoder: exact
+        neck_centre = joints_.state().position[yaw];
+        head_centre = headOf(base_.pose());
+        odom_centre = headOf(base_.odometry());  // joint encoders: exact
       }
     }
-    const Pose2 head1 = headOf(base_.pose(), neck_.angle());
+    const Pose2 head1 = headOf(base_.pose());
 
     renderer_->render(head0.inverseTransform(source_world_), head1.inverseTransform(source_world_), audio_.data(),
                       frames);
     rec.t = (k + 0.5) * filter_period_;
     const WindowResult& w = chain_.step(audio_.data(), rec.t, odom_centre);
-    if ((k + 1) % control_every_ == 0) command = controller_.step(chain_.hypotheses(), neck_.angle());
+    if ((k + 1) % control_every_ == 0) command = controller_.step(chain_.hypotheses(), joints_.state());
 
     // The posterior is in the head frame of the window's centre: the truth it is scored
     // against is taken there too.

@@ -43,7 +43,7 @@ class MathsPipeline : public Pipeline {
   void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) override;
   void resetFilter() override { chain_.reset(); }
   void selectStrategy(const char* name) override { controller_.setStrategy(name); }
-  void control(double neck_angle, CommandPort& out) override;
+  void control(const JointArray& joints, CommandPort& out) override;
   void resetControl() override { controller_.reset(); }
 
   const GmSrUkf& gmSrUkf() const { return filter_; }

@@ -32,7 +32,7 @@ struct StepRecord {
   /// s, the window's centre: the filter step's time, whose head frame the posterior is in
   double t = 0.0;
   Pose2 head;                      ///< true head pose at t, world
-  double neck = 0.0;               ///< rad, at t
+  double neck = 0.0;               ///< rad, the yaw joint at t
   Eigen::Vector2d source_in_head;  ///< truth at t
   bool active = false;             ///< stage 1 declared the window active
   bool initialised = false;        ///< the filter has a posterior
@@ -90,7 +90,7 @@ class Simulator {
   StageChain chain_;
   std::unique_ptr<BinauralRenderer> renderer_;
   Controller controller_;
-  NeckDrive neck_;
+  JointDrives joints_;
   MobileBase base_;
   double filter_period_ = 0.0;
   int control_every_ = 1;
