@@ -12,7 +12,8 @@ add_library(binloc_canopen
   ${CAN_DIR}/canopen/canopen_frames.cpp ${CAN_DIR}/canopen/sdo_client.cpp
   ${CAN_DIR}/canopen/object_dictionary.cpp ${CAN_DIR}/canopen/sdo_server.cpp
   ${CAN_DIR}/canopen/cia402.cpp ${CAN_DIR}/canopen/joint_setpoint.cpp
-  ${CAN_DIR}/canopen/neck_drive_master.cpp ${CAN_DIR}/canopen/motor_model.cpp
+  ${CAN_DIR}/canopen/neck_drive_master.cpp ${CAN_DIR}/canopen/neck_drive_config.cpp
+  ${CAN_DIR}/canopen/canopen_network.cpp ${CAN_DIR}/canopen/motor_model.cpp
   ${CAN_DIR}/canopen/sim_drive.cpp)
 target_link_libraries(binloc_canopen binloc_can_bus)
 

@@ -1,8 +1,8 @@
-// NeckDriveMaster against SimDrive in-process, over the real simulated bus (a SimCanBus on a
+// NeckDriveMaster (on a CanopenNetwork of one drive) against SimDrive in-process, over the real simulated bus (a SimCanBus on a
 // socket path of its own). Time is simulated: the master steps every SYNC period, the drive
 // every millisecond, and the test waits for the bus to deliver each step's frames before the
 // next one, so runs are deterministic and faster than real time.
-#include <binloc_drivers/can/neck_drive_master.h>
+#include <binloc_drivers/can/canopen_network.h>
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <binloc_drivers/can/sim_drive.h>
 #include <gtest/gtest.h>
@@ -23,15 +23,19 @@ namespace {
 class Rig {
  public:
   explicit Rig(bool with_drive = true, bool with_bus = true) : path_(binloc_drivers::test::uniqueSocketPath("master")) {
-    master_config_.bus_url = "sim:" + path_;
+    network_config_.bus_url = "sim:" + path_;
     master_config_.node_id = 5;
-    drive_config_.bus_url = master_config_.bus_url;
+    drive_config_.bus_url = network_config_.bus_url;
     drive_config_.node_id = 5;
     drive_config_.initial_position = 0.3;
     bus_.reset(new SimCanBus(path_));
     if (with_bus) bus_->start();
-    master_.reset(new NeckDriveMaster(master_config_));
+    makeMaster();
     if (with_drive) addDrive();
+  }
+  void makeMaster() {
+    network_.reset(new CanopenNetwork(network_config_));
+    master_ = &network_->addDrive(master_config_);
   }
   void startBus() { bus_->start(); }
   void addDrive() {
@@ -41,7 +45,7 @@ class Rig {
   }
   // One SYNC period: the master's cycle, then the drive for 10 ms in 1 ms steps.
   void cycle() {
-    master_->step(t_);
+    network_->step(t_);
     settle();
     for (int k = 0; k < 10; ++k) {
       t_ += 0.001;
@@ -83,10 +87,12 @@ class Rig {
   }
 
   std::string path_;
+  CanopenNetworkConfig network_config_;
   NeckDriveConfig master_config_;
   SimDriveConfig drive_config_;
   std::unique_ptr<SimCanBus> bus_;
-  std::unique_ptr<NeckDriveMaster> master_;
+  std::unique_ptr<CanopenNetwork> network_;
+  NeckDriveMaster* master_ = nullptr;
   std::unique_ptr<SimDrive> drive_;
   double t_ = 0.0;
   uint64_t retired_tx_ = 0;
@@ -314,7 +320,7 @@ TEST(NeckMaster, AbsentDriveIsRetriedWithAClearErrorThenComesUp) {
 
 TEST(NeckMaster, AbsentBusIsRetried) {
   Rig r(false, false);
-  r.master_->step(0.0);
+  r.network_->step(0.0);
   NeckDriveStatus s = r.master_->status();
   EXPECT_EQ(s.phase, MasterPhase::kBusDown);
   EXPECT_NE(s.fault_text.find("cannot connect to the simulated CAN bus"), std::string::npos) << s.fault_text;
@@ -327,7 +333,7 @@ TEST(NeckMaster, HomingOnTheCurrentPosition) {
   Rig r(false);
   r.master_config_.home_at_start = true;
   r.master_config_.home_position = -0.5;
-  r.master_.reset(new NeckDriveMaster(r.master_config_));
+  r.makeMaster();
   r.addDrive();
   ASSERT_TRUE(r.bringUp());
   r.run(0.1);

@@ -1,9 +1,13 @@
-// NeckDriveMaster: the CANopen master of the neck's CiA 402 drive, in the ros_control style:
-// step(now) = read (drain received frames) / update (state machines) / write (RPDOs, SYNC).
+// NeckDriveMaster: the CANopen master of one CiA 402 drive (one joint), in the ros_control
+// style. It lives on a CanopenNetwork, which owns the bus: each period the network reads the
+// received frames and hands this master those of its node id, then calls step(now) = update
+// (state machines) / write (RPDOs, SDO requests), then sends the one SYNC of the period.
 // step() never blocks and never waits for an answer: bring-up (NMT reset, boot-up, SDO
 // configuration of heartbeat, SYNC cycle, PDO mapping, ramps, limits), the 402 power state
-// machine and SDO transfers are all state machines advanced once per call, so the caller can
-// run it on a periodic real-time thread with the SYNC period as its period.
+// machine and SDO transfers are all state machines advanced once per call, so the network can
+// run on a periodic real-time thread with the SYNC period as its period. In steady state
+// step() allocates nothing: texts are formatted once per event and copied into the status
+// only when they change.
 //
 // Safety: starts disabled; enable() is needed to move. Any fault (drive EMCY / fault state,
 // heartbeat lost, bus lost) stops motion and is reported in status(); enable() does not clear
@@ -22,7 +26,7 @@
 #include <binloc_drivers/can/joint_setpoint.h>
 #include <binloc_drivers/can/sdo_client.h>
 
-#include <memory>
+#include <functional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -30,16 +34,16 @@
 namespace binloc_drivers {
 namespace canopen {
 
+class CanopenNetwork;
+
+// One drive's settings (the bus and the SYNC period are the network's: CanopenNetworkConfig).
 struct NeckDriveConfig {
-  std::string bus_url = "sim:/tmp/binloc_can.sock";
-  can::BusOptions bus_options;           // no filters given: only the drive's COB-IDs
-  uint8_t node_id = 1;
-  double sync_period_s = 0.01;
+  int node_id = 1;                        // 1..127
   int heartbeat_period_ms = 100;          // written to the drive's 0x1017
   double heartbeat_timeout_factor = 2.5;  // consumer time-out = factor x period (< 3 periods)
   SdoClient::Options sdo;
   double boot_timeout_s = 1.0;            // wait for boot-up after NMT reset communication
-  double retry_period_s = 1.0;            // bus down / drive absent / configuration failed
+  double retry_period_s = 1.0;            // drive absent / configuration failed: retry this often
   double counts_per_revolution = 409600.0;
   double position_offset = 0.0;           // rad: joint = encoder angle - offset (calibration)
   bool home_at_start = false;             // homing on the current position:
@@ -52,6 +56,10 @@ struct NeckDriveConfig {
   bool resume_after_comm_outage = true;   // bus-off / reconnection: re-enable (fault-reset once)
                                           // a drive that was enabled before
   int max_fault_reset_pulses = 5;
+
+  // "" if usable, else one line naming the first bad parameter (as CanNeckNodelet's parameter
+  // of that name) and the remedy.
+  std::string validate() const;
 };
 
 enum class MasterPhase { kBusDown, kResetting, kConfiguring, kStarting, kRunning, kHeartbeatLost, kConfigFailed };
@@ -75,26 +83,28 @@ struct NeckDriveStatus {
   can::BusCounters bus;
   std::string bus_error;
   uint64_t sdo_retries = 0, sdo_timeouts = 0, sdo_aborts = 0, bringup_attempts = 0,
-           emcy_count = 0, sync_count = 0;
+           emcy_count = 0, sync_count = 0;  // SYNCs this drive took part in
   uint64_t tpdos_missed = 0;  // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
   std::string device_name;
 };
 
 class NeckDriveMaster {
  public:
-  explicit NeckDriveMaster(const NeckDriveConfig& config);
   ~NeckDriveMaster();
+  NeckDriveMaster(const NeckDriveMaster&) = delete;
+  NeckDriveMaster& operator=(const NeckDriveMaster&) = delete;
 
   void commandVelocity(double velocity, double now);  // rad/s, profile velocity mode
   void commandPosition(double position, double now);  // rad, cyclic synchronous position
   void enable();
   void disable();
   void recover();
-  void step(double now);
   NeckDriveStatus status() const;
   const NeckDriveConfig& config() const { return config_; }
 
  private:
+  friend class CanopenNetwork;  // the only owner: masters exist on a network's bus
+  using Sender = std::function<bool(const can_frame&)>;
   struct ConfigStep {
     std::string what;
     bool read;
@@ -111,8 +121,18 @@ class NeckDriveMaster {
     bool enable = false, disable = false, recover = false;
   };
 
-  bool readFrames(double now);
+  NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, Sender send);
+
+  // The network's calls, in this order each period: the bus events and this node's frames,
+  // step(), then endCycle() once the period's SYNC went out (or did not).
+  void onBusOpened(const std::string& url, double now);
+  void onBusDown(const std::string& why, double now);
+  void onBusOff(bool bus_off, double now);
   void onFrame(const can_frame& f, double now);
+  bool step(double now);  // true if it wrote its RPDOs: it takes part in this period's SYNC
+  void endCycle(bool sync_sent, const can::CanBus* bus, double now);
+
+  void takeRequests(double now);
   void enterResetting(double now);
   void enterConfiguring(double now);
   void buildConfiguration();
@@ -120,25 +140,27 @@ class NeckDriveMaster {
   bool checkUpload(const ConfigStep& s, uint32_t value, std::string* why);
   void supervise(double now);
   void control(double now);
-  void writeCycle();
-  void fail(MasterPhase phase, const std::string& why, double now);
-  void publish(double now);
+  void writeRpdos();
+  void fail(MasterPhase phase, const std::string& why);
+  void publish(double now, const can::CanBus* bus);
   bool send(const can_frame& f);
   long toCounts(double joint) const;
   double toJoint(double counts) const;
 
   NeckDriveConfig config_;
-  std::unique_ptr<can::CanBus> bus_;
+  double sync_period_s_;
+  Sender send_;
   SdoClient sdo_;
   JointSetpoint setpoint_;
 
   // Lifecycle.
+  bool bus_open_ = false, bus_off_ = false, in_cycle_ = false;
   MasterPhase phase_ = MasterPhase::kBusDown;
   double next_try_ = 0.0, deadline_ = 0.0;
   std::vector<ConfigStep> steps_;
   size_t step_index_ = 0;
   uint64_t attempts_ = 0;
-  std::string fault_text_, note_, device_name_, last_emcy_;
+  std::string bus_url_, fault_text_, note_, device_name_, last_emcy_;
   bool bringup_fault_ = false;  // fault_text_ is about the bus or the bring-up
   uint64_t emcy_count_ = 0, sync_count_ = 0, tpdos_missed_ = 0;
   bool awaiting_tpdo_ = false;  // a SYNC went out while running and its TPDO2 has not come yet
@@ -150,7 +172,6 @@ class NeckDriveMaster {
   bool have_tpdo1_ = false, have_tpdo2_ = false;
   double sample_time_ = -1.0, last_heartbeat_ = -1.0;
   NmtState nmt_ = NmtState::kBootUp;
-  bool was_bus_off_ = false;
 
   // Requests and commands.
   bool enable_requested_ = false, fault_reset_requested_ = false, fault_reset_high_ = false;

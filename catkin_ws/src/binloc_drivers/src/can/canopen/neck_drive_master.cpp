@@ -37,18 +37,12 @@ const char* phaseName(MasterPhase p) {
   return "?";
 }
 
-NeckDriveMaster::NeckDriveMaster(const NeckDriveConfig& config)
+NeckDriveMaster::NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, Sender send)
     : config_(config),
-      sdo_(config.node_id, config.sdo, [this](const can_frame& f) { return send(f); }),
+      sync_period_s_(sync_period_s),
+      send_(std::move(send)),
+      sdo_(static_cast<uint8_t>(config.node_id), config.sdo, [this](const can_frame& f) { return this->send(f); }),
       setpoint_(config.limits) {
-  if (config_.bus_options.filters.empty()) {
-    // Receive only what our drive transmits (kernel filters on SocketCAN): EMCY, TPDO1-2, SDO
-    // responses, heartbeat; standard frames only.
-    for (canid_t cob : {kCobEmcy, kCobTpdo1, kCobTpdo2, kCobSdoTx, kCobHeartbeat}) {
-      config_.bus_options.filters.push_back(
-          can::CanFilter{cob + config_.node_id, CAN_SFF_MASK | CAN_EFF_FLAG | CAN_RTR_FLAG});
-    }
-  }
   position_mode_ = config_.start_in_position_mode;
   mode_ = position_mode_ ? cia402::kModeCyclicSyncPosition : cia402::kModeProfileVelocity;
 }
@@ -63,7 +57,7 @@ double NeckDriveMaster::toJoint(double counts) const {
   return counts * kTwoPi / config_.counts_per_revolution - config_.position_offset;
 }
 
-bool NeckDriveMaster::send(const can_frame& f) { return bus_ && bus_->write(f); }
+bool NeckDriveMaster::send(const can_frame& f) { return bus_open_ && send_(f); }
 
 // ---- requests (any thread) -------------------------------------------------------------
 
@@ -108,7 +102,20 @@ NeckDriveStatus NeckDriveMaster::status() const {
 
 // ---- the cycle ---------------------------------------------------------------------------
 
-void NeckDriveMaster::step(double now) {
+bool NeckDriveMaster::step(double now) {
+  takeRequests(now);
+  in_cycle_ = false;
+  if (!bus_open_) return false;
+  supervise(now);
+  if (phase_ == MasterPhase::kRunning || phase_ == MasterPhase::kHeartbeatLost ||
+      phase_ == MasterPhase::kStarting) {  // SYNC from the start: TPDOs answer it
+    control(now);
+    writeRpdos();
+  }
+  return in_cycle_;
+}
+
+void NeckDriveMaster::takeRequests(double now) {
   Inbox in;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -137,71 +144,48 @@ void NeckDriveMaster::step(double now) {
     if (phase_ == MasterPhase::kHeartbeatLost || phase_ == MasterPhase::kConfigFailed ||
         phase_ == MasterPhase::kResetting) {
       note_ = "recover: restarting the drive's bring-up";
-      if (bus_) enterResetting(now);
+      if (bus_open_) enterResetting(now);
     }
     fault_text_.clear();
   }
-
-  if (!bus_) {
-    if (now < next_try_) return publish(now);
-    try {
-      bus_ = can::CanBus::open(config_.bus_url, config_.bus_options);
-    } catch (const can::CanBusError& e) {
-      fail(MasterPhase::kBusDown, std::string(e.what()) + "; retrying every " + seconds(config_.retry_period_s), now);
-      next_try_ = now + config_.retry_period_s;
-      return publish(now);
-    }
-    note_ = "connected to " + config_.bus_url;
-    enterResetting(now);
-  }
-  if (!readFrames(now)) return publish(now);
-  supervise(now);
-  if (phase_ == MasterPhase::kRunning || phase_ == MasterPhase::kHeartbeatLost ||
-      phase_ == MasterPhase::kStarting) {  // SYNC from the start: TPDOs answer it
-    control(now);
-    writeCycle();
-  }
-  publish(now);
 }
 
-bool NeckDriveMaster::readFrames(double now) {
-  can_frame f;
-  for (;;) {
-    const can::ReadStatus r = bus_->read(f, 0);
-    if (r == can::ReadStatus::kTimeout) break;
-    if (r == can::ReadStatus::kClosed) {
-      const std::string why = bus_->lastError();
-      bus_.reset();
-      sdo_.cancel();
-      enabled_before_outage_ = enable_requested_;
-      fail(MasterPhase::kBusDown, "CAN bus " + config_.bus_url + " lost (" + why + "); reconnecting", now);
-      next_try_ = now + config_.retry_period_s;
-      return false;
-    }
-    if (r == can::ReadStatus::kFrame) onFrame(f, now);
-  }
-  const bool bus_off = bus_->state() == can::BusState::kBusOff;
-  if (bus_off && !was_bus_off_) {
+void NeckDriveMaster::onBusOpened(const std::string& url, double now) {
+  bus_open_ = true;
+  bus_off_ = false;
+  bus_url_ = url;
+  note_ = "connected to " + url;
+  enterResetting(now);
+}
+
+void NeckDriveMaster::onBusDown(const std::string& why, double) {
+  bus_open_ = false;
+  sdo_.cancel();
+  enabled_before_outage_ = enable_requested_;
+  fail(MasterPhase::kBusDown, why);
+}
+
+void NeckDriveMaster::onBusOff(bool bus_off, double now) {
+  bus_off_ = bus_off;
+  if (bus_off) {
     enabled_before_outage_ = enable_requested_;
     note_ = "bus-off: waiting for the controller to restart";
-  } else if (!bus_off && was_bus_off_) {
-    // Nothing could be heard during the bus-off: do not blame the drive's heartbeat for it.
-    last_heartbeat_ = now;
-    have_tpdo1_ = have_tpdo2_ = false;  // the drive image is stale: decide on fresh TPDOs only
-    awaiting_tpdo_ = false;
-    note_ = "bus restarted after bus-off";
-    if (config_.resume_after_comm_outage && enabled_before_outage_) {
-      enable_requested_ = true;
-      fault_reset_requested_ = true;  // a drive that faulted on the lost SYNC is reset once
-      fault_reset_pulses_ = 0;
-    }
+    return;
   }
-  was_bus_off_ = bus_off;
-  return true;
+  // Nothing could be heard during the bus-off: do not blame the drive's heartbeat for it.
+  last_heartbeat_ = now;
+  have_tpdo1_ = have_tpdo2_ = false;  // the drive image is stale: decide on fresh TPDOs only
+  awaiting_tpdo_ = false;
+  note_ = "bus restarted after bus-off";
+  if (config_.resume_after_comm_outage && enabled_before_outage_) {
+    enable_requested_ = true;
+    fault_reset_requested_ = true;  // a drive that faulted on the lost SYNC is reset once
+    fault_reset_pulses_ = 0;
+  }
 }
 
 void NeckDriveMaster::onFrame(const can_frame& f, double now) {
-  const canid_t id = config_.node_id;
+  const canid_t id = static_cast<canid_t>(config_.node_id);
   if (sdo_.onFrame(f, now)) return;
   uint8_t node;
   NmtState nmt;
@@ -239,7 +223,7 @@ void NeckDriveMaster::onFrame(const can_frame& f, double now) {
   }
 }
 
-void NeckDriveMaster::fail(MasterPhase phase, const std::string& why, double) {
+void NeckDriveMaster::fail(MasterPhase phase, const std::string& why) {
   phase_ = phase;
   fault_text_ = why;
   // Faults of the bus or of the bring-up end by themselves once the drive is up again.
@@ -255,7 +239,7 @@ void NeckDriveMaster::enterResetting(double now) {
   sdo_.cancel();
   have_tpdo1_ = have_tpdo2_ = false;
   deadline_ = now + config_.boot_timeout_s;
-  send(makeNmt(NmtCommand::kResetCommunication, config_.node_id));
+  send(makeNmt(NmtCommand::kResetCommunication, static_cast<uint8_t>(config_.node_id)));
 }
 
 void NeckDriveMaster::enterConfiguring(double now) {
@@ -279,7 +263,7 @@ void NeckDriveMaster::buildConfiguration() {
   read("device name", 0x1008, 0, true);
   read("supported drive modes", 0x6502, 0);
   write("heartbeat producer time", 0x1017, 0, static_cast<uint32_t>(config_.heartbeat_period_ms), 2);
-  write("communication cycle period", 0x1006, 0, static_cast<uint32_t>(std::lround(config_.sync_period_s * 1e6)), 4);
+  write("communication cycle period", 0x1006, 0, static_cast<uint32_t>(std::lround(sync_period_s_ * 1e6)), 4);
   struct Pdo {
     const char* name;
     uint16_t comm, map;
@@ -355,12 +339,12 @@ void NeckDriveMaster::advanceConfiguration(double now) {
     if (!r.ok && (!s.optional || r.abort_code == sdo::kAbortTimeout)) {
       if (r.abort_code == sdo::kAbortTimeout) {
         fail(MasterPhase::kResetting, "drive node " + std::to_string(config_.node_id) +
-                                          " stopped answering while configuring '" + s.what + "': " + r.error, now);
+                                          " stopped answering while configuring '" + s.what + "': " + r.error);
         deadline_ = now + config_.retry_period_s;  // then a new NMT reset
         return;
       }
       fail(MasterPhase::kConfigFailed, "configuring drive node " + std::to_string(config_.node_id) + " failed at '" +
-                                           s.what + "': " + r.error, now);
+                                           s.what + "': " + r.error);
       next_try_ = now + config_.retry_period_s;
       return;
     }
@@ -372,7 +356,7 @@ void NeckDriveMaster::advanceConfiguration(double now) {
       } else {
         std::string why;
         if (!checkUpload(s, v, &why)) {
-          fail(MasterPhase::kConfigFailed, why, now);
+          fail(MasterPhase::kConfigFailed, why);
           next_try_ = now + config_.retry_period_s;
           return;
         }
@@ -381,7 +365,7 @@ void NeckDriveMaster::advanceConfiguration(double now) {
     ++step_index_;
   }
   if (step_index_ == steps_.size()) {
-    send(makeNmt(NmtCommand::kStart, config_.node_id));
+    send(makeNmt(NmtCommand::kStart, static_cast<uint8_t>(config_.node_id)));
     phase_ = MasterPhase::kStarting;
     deadline_ = now + config_.boot_timeout_s;
     last_heartbeat_ = now;
@@ -409,14 +393,14 @@ void NeckDriveMaster::advanceConfiguration(double now) {
 // ---- supervision and control ----------------------------------------------------------------
 
 void NeckDriveMaster::supervise(double now) {
-  const std::string node = "drive node " + std::to_string(config_.node_id);
+  // Texts only when something happens: this runs every SYNC period.
   switch (phase_) {
     case MasterPhase::kResetting:
       if (now >= deadline_) {
-        fail(MasterPhase::kResetting, node + " absent: no boot-up within " + seconds(config_.boot_timeout_s) +
-                                          " of NMT reset on " + config_.bus_url + " (attempt " +
-                                          std::to_string(attempts_) +
-                                          "; check power, wiring, node id and bit rate); retrying", now);
+        fail(MasterPhase::kResetting, "drive node " + std::to_string(config_.node_id) + " absent: no boot-up within " +
+                                          seconds(config_.boot_timeout_s) + " of NMT reset on " + bus_url_ +
+                                          " (attempt " + std::to_string(attempts_) +
+                                          "; check power, wiring, node id and bit rate); retrying");
         enterResetting(now);
       }
       break;
@@ -428,21 +412,22 @@ void NeckDriveMaster::supervise(double now) {
       break;
     case MasterPhase::kStarting:
       if (now >= deadline_) {
-        fail(MasterPhase::kResetting, node + " did not start sending PDOs after NMT start; resetting it", now);
+        fail(MasterPhase::kResetting,
+             "drive node " + std::to_string(config_.node_id) + " did not start sending PDOs after NMT start; resetting it");
         enterResetting(now);
       }
       break;
     default:
       break;
   }
-  if ((phase_ == MasterPhase::kRunning || phase_ == MasterPhase::kStarting) && !was_bus_off_ &&
+  if ((phase_ == MasterPhase::kRunning || phase_ == MasterPhase::kStarting) && !bus_off_ &&
       config_.heartbeat_period_ms > 0) {
     const double limit = config_.heartbeat_timeout_factor * config_.heartbeat_period_ms * 1e-3;
     if (last_heartbeat_ >= 0.0 && now - last_heartbeat_ > limit) {
       char b[160];
-      std::snprintf(b, sizeof(b), "%s heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, call recover",
-                    node.c_str(), (now - last_heartbeat_) * 1e3, limit * 1e3);
-      fail(MasterPhase::kHeartbeatLost, b, now);
+      std::snprintf(b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, call recover",
+                    config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3);
+      fail(MasterPhase::kHeartbeatLost, b);
       enabled_before_outage_ = false;
     }
   }
@@ -451,7 +436,7 @@ void NeckDriveMaster::supervise(double now) {
 void NeckDriveMaster::control(double now) {
   const State state = have_tpdo1_ ? cia402::decodeStatusword(statusword_) : State::kUnknown;
   const double actual = toJoint(static_cast<double>(position_counts_));
-  const double dt = config_.sync_period_s;
+  const double dt = sync_period_s_;
 
   // A fault the drive reports ends the request to be enabled: only recover() brings it back.
   if ((state == State::kFault || state == State::kFaultReactionActive) && last_state_ != state &&
@@ -507,33 +492,45 @@ void NeckDriveMaster::control(double now) {
   }
 }
 
-void NeckDriveMaster::writeCycle() {
-  if (was_bus_off_) return;
+void NeckDriveMaster::writeRpdos() {
+  if (bus_off_) return;
   can_frame r1{}, r2{};
-  r1.can_id = kCobRpdo1 + config_.node_id;
+  r1.can_id = kCobRpdo1 + static_cast<canid_t>(config_.node_id);
   r1.can_dlc = 3;
   putLe(r1.data, controlword_, 2);
   r1.data[2] = static_cast<uint8_t>(mode_);
-  r2.can_id = kCobRpdo2 + config_.node_id;
+  r2.can_id = kCobRpdo2 + static_cast<canid_t>(config_.node_id);
   r2.can_dlc = 8;
   putLe(r2.data, static_cast<uint32_t>(static_cast<int32_t>(toCounts(setpoint_.position()))), 4);
   const double cpr = config_.counts_per_revolution / kTwoPi;
   putLe(r2.data + 4, static_cast<uint32_t>(static_cast<int32_t>(std::lround(setpoint_.velocity() * cpr))), 4);
   send(r1);
   send(r2);
-  if (send(makeSync())) {
+  in_cycle_ = true;
+}
+
+void NeckDriveMaster::endCycle(bool sync_sent, const can::CanBus* bus, double now) {
+  if (in_cycle_ && sync_sent) {
     ++sync_count_;
     // The drive answers every SYNC with its TPDOs within the cycle: one still missing when the
     // next SYNC goes out was lost (a frame dropped, or its SYNC) or late.
     if (awaiting_tpdo_) ++tpdos_missed_;
     awaiting_tpdo_ = phase_ == MasterPhase::kRunning;
   }
+  publish(now, bus);
 }
 
-void NeckDriveMaster::publish(double now) {
-  NeckDriveStatus s;
+void NeckDriveMaster::publish(double now, const can::CanBus* bus) {
+  // Into the shared status in place: numbers every period, texts only when they changed (a
+  // copy-assignment reuses the string's buffer), so that steady state allocates nothing.
+  const auto copyIfChanged = [](std::string& to, const std::string& from) {
+    if (to != from) to = from;
+  };
+  const State state = have_tpdo1_ ? cia402::decodeStatusword(statusword_) : State::kUnknown;
+  std::lock_guard<std::mutex> lock(mutex_);
+  NeckDriveStatus& s = status_;
   s.phase = phase_;
-  s.drive_state = have_tpdo1_ ? cia402::decodeStatusword(statusword_) : State::kUnknown;
+  s.drive_state = state;
   s.statusword = statusword_;
   s.mode_display = mode_display_;
   s.nmt = nmt_;
@@ -544,16 +541,18 @@ void NeckDriveMaster::publish(double now) {
   s.setpoint_velocity = setpoint_.velocity();
   s.enable_requested = enable_requested_;
   s.watchdog_stopped = watchdog_stopped_;
-  s.fault_text = fault_text_;
-  s.fault = !fault_text_.empty() || s.drive_state == State::kFault || s.drive_state == State::kFaultReactionActive;
-  s.last_emcy = last_emcy_;
-  s.note = note_;
+  copyIfChanged(s.fault_text, fault_text_);
+  s.fault = !fault_text_.empty() || state == State::kFault || state == State::kFaultReactionActive;
+  copyIfChanged(s.last_emcy, last_emcy_);
+  copyIfChanged(s.note, note_);
   s.heartbeat_age = last_heartbeat_ >= 0.0 ? now - last_heartbeat_ : -1.0;
-  s.bus_off = was_bus_off_;
-  if (bus_) {
-    s.bus_state = bus_->state();
-    s.bus = bus_->counters();
-    s.bus_error = bus_->lastError();
+  s.bus_off = bus_off_;
+  s.bus_state = bus ? bus->state() : can::BusState::kClosed;
+  s.bus = bus ? bus->counters() : can::BusCounters();
+  if (bus) {
+    copyIfChanged(s.bus_error, bus->lastError());
+  } else {
+    s.bus_error.clear();
   }
   s.sdo_retries = sdo_.retries();
   s.sdo_timeouts = sdo_.timeouts();
@@ -562,9 +561,7 @@ void NeckDriveMaster::publish(double now) {
   s.emcy_count = emcy_count_;
   s.sync_count = sync_count_;
   s.tpdos_missed = tpdos_missed_;
-  s.device_name = device_name_;
-  std::lock_guard<std::mutex> lock(mutex_);
-  status_ = s;
+  copyIfChanged(s.device_name, device_name_);
 }
 
 }  // namespace canopen
