@@ -18,6 +18,7 @@
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosgraph_msgs</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins/test_signal.xml"/>

@@ -11,7 +11,7 @@
 // With --rt P every thread runs SCHED_FIFO (master P, drive P-1, bus server and sniffer P-2,
 // which they inherit from the main thread).
 #include <binloc_drivers/can/canopen_frames.h>
-#include <binloc_drivers/can/neck_drive_master.h>
+#include <binloc_drivers/can/canopen_network.h>
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <binloc_drivers/can/sim_drive.h>
 #include <poll.h>
@@ -84,9 +84,10 @@ int main(int argc, char** argv) {
   bus.start();
   canopen::SimDriveConfig dc;
   dc.bus_url = "sim:" + path;
+  canopen::CanopenNetworkConfig nc;
+  nc.bus_url = dc.bus_url;
+  nc.sync_period_s = sync_ms * 1e-3;
   canopen::NeckDriveConfig mc;
-  mc.bus_url = dc.bus_url;
-  mc.sync_period_s = sync_ms * 1e-3;
   mc.limits.velocity_max = 100.0;  // let every command through unclamped (the value identifies it)
   mc.limits.acceleration_max = 1e9;
   mc.limits.position_min = -1e6;
@@ -105,19 +106,20 @@ int main(int argc, char** argv) {
       drive.step(now());
     }
   });
-  canopen::NeckDriveMaster master(mc);
+  canopen::CanopenNetwork network(nc);
+  canopen::NeckDriveMaster& master = network.addDrive(mc);
   std::vector<double> late;  // written by the master thread only, read after it is joined
-  late.reserve(static_cast<size_t>(seconds / mc.sync_period_s) + 1000);
+  late.reserve(static_cast<size_t>(seconds / nc.sync_period_s) + 1000);
   std::atomic<bool> measuring{false};
   std::thread master_thread([&] {
     realtime(rt);
     double next = now();
     while (running) {
-      next += mc.sync_period_s;
+      next += nc.sync_period_s;
       sleepUntil(next);
       const double t = now();
       if (measuring && late.size() < late.capacity()) late.push_back(t - next);
-      master.step(t);
+      network.step(t);
     }
   });
 
@@ -164,7 +166,7 @@ int main(int argc, char** argv) {
     if (sniffer->read(f, 10) != can::ReadStatus::kFrame) continue;
     const double t = now();
     if (f.can_id == canopen::kCobSync) {
-      if (last_sync >= 0.0) jitter.push_back(std::fabs(t - last_sync - mc.sync_period_s));
+      if (last_sync >= 0.0) jitter.push_back(std::fabs(t - last_sync - nc.sync_period_s));
       last_sync = t;
     } else if (f.can_id == canopen::kCobRpdo2 + mc.node_id) {
       const long v = static_cast<long>(canopen::getLeSigned(f.data + 4, 4));

@@ -1,8 +1,10 @@
-# Command for the neck's azimuth joint (the component's neck port; the CAN neck driver obeys it).
-# A driver that receives no command for its watchdog time (0.3 s) stops the motor.
+# Command for the head's joints (the component's joint command port; the CAN neck driver obeys it).
+# Joints as data, as sensor_msgs/JointState: name[i] is commanded with mode[i] and velocity[i] or
+# position[i]. A driver that receives no command for its watchdog time (0.3 s) stops the motor.
 std_msgs/Header header
-uint8 VELOCITY=0             # follow `velocity` (CiA 402 profile velocity mode)
-uint8 POSITION=1             # go to `position` (CiA 402 cyclic synchronous position mode)
-uint8 mode
-float64 velocity             # rad/s, counter-clockwise seen from above (REP-103)
-float64 position             # rad, 0 = head facing the base's +x
+uint8 VELOCITY=0             # follow velocity[i] (rad/s, REP-103: counter-clockwise seen from above)
+uint8 POSITION=1             # go to position[i] (rad, 0 = head facing the base's +x)
+string[] name
+uint8[] mode
+float64[] velocity
+float64[] position

@@ -27,11 +27,15 @@ set_target_properties(binloc_can_bus_cli PROPERTIES OUTPUT_NAME binloc_can_bus
 set_target_properties(binloc_can_sim_cli PROPERTIES OUTPUT_NAME binloc_can_sim
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 
+# CanNeckNodelet's parameters (joints and bus) from the private namespace's XmlRpc struct.
+add_library(binloc_can_neck_params ${CAN_DIR}/ros/can_neck_params.cpp)
+target_link_libraries(binloc_can_neck_params binloc_canopen ${catkin_LIBRARIES})
+
 # Nodelets: CanNeckNodelet, SimCanBusNodelet, SimCanDriveNodelet.
 add_library(binloc_can_nodelets
   ${CAN_DIR}/ros/can_neck_nodelet.cpp ${CAN_DIR}/ros/sim_can_bus_nodelet.cpp
   ${CAN_DIR}/ros/sim_can_drive_nodelet.cpp)
-target_link_libraries(binloc_can_nodelets binloc_canopen ${catkin_LIBRARIES})
+target_link_libraries(binloc_can_nodelets binloc_can_neck_params ${catkin_LIBRARIES})
 add_dependencies(binloc_can_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Whole-run benchmark: command-to-frame latency and SYNC period jitter.
@@ -55,6 +59,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_canopen_network binloc_canopen gtest_main)
   catkin_add_gtest(test_network_no_alloc ${CAN_TEST}/test_network_no_alloc.cpp)
   target_link_libraries(test_network_no_alloc binloc_canopen gtest_main)
+  catkin_add_gtest(test_can_neck_params ${CAN_TEST}/test_can_neck_params.cpp)
+  target_include_directories(test_can_neck_params PRIVATE ${CAN_DIR}/ros)
+  target_link_libraries(test_can_neck_params binloc_can_neck_params gtest_main)
   catkin_add_gtest(test_joint_setpoint ${CAN_TEST}/test_joint_setpoint.cpp)
   target_link_libraries(test_joint_setpoint binloc_canopen gtest_main)
   catkin_add_gtest(test_sim_drive ${CAN_TEST}/test_sim_drive.cpp)

@@ -52,12 +52,12 @@ class NeckRig(object):
         return predicate()
 
     @staticmethod
-    def position_command(angle):
-        return lambda: NeckCommand(mode=NeckCommand.POSITION, position=angle)
+    def position_command(angle, joint='neck_joint'):
+        return lambda: NeckCommand(name=[joint], mode=[NeckCommand.POSITION], velocity=[0.0], position=[angle])
 
     @staticmethod
-    def velocity_command(rate):
-        return lambda: NeckCommand(mode=NeckCommand.VELOCITY, velocity=rate)
+    def velocity_command(rate, joint='neck_joint'):
+        return lambda: NeckCommand(name=[joint], mode=[NeckCommand.VELOCITY], velocity=[rate], position=[0.0])
 
     def angle(self):
         return self.joint.position[0] if self.joint else None

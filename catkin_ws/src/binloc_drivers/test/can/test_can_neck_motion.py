@@ -2,7 +2,8 @@
 """rostest: CanNeckNodelet + simulated bus + simulated drive in one nodelet manager.
 Enable and move to a target (joint_states tracks it), the command watchdog stops the motor,
 killing the drive's heartbeat is detected within 3 periods, stops the motion and is reported,
-and recover brings the drive back to operation enabled."""
+and recover brings the drive back to operation enabled; a command naming an unknown joint, or
+with arrays of unequal length, moves nothing and is refused with an error that says why."""
 import os
 import sys
 import time
@@ -10,6 +11,8 @@ import unittest
 
 import rospy
 import rostest
+from binloc_msgs.msg import NeckCommand
+from rosgraph_msgs.msg import Log
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -65,6 +68,22 @@ class NeckMotion(unittest.TestCase):
         self.assertTrue(res.success, res.message)
         goal = 0.2
         self.assertTrue(r.wait_for(lambda: abs(r.angle() - goal) < TOLERANCE, 5.0, r.position_command(goal)))
+
+    def test_4_bad_commands_are_refused_whole(self):
+        r = self.rig
+        errors = []
+        rospy.Subscriber('/rosout', Log, lambda m: errors.append(m.msg) if m.level >= Log.ERROR else None)
+        self.assertTrue(r.wait_for(r.enabled, 3.0))
+        self.assertTrue(r.wait_for(lambda: r.true_rate() is not None and abs(r.true_rate()) < 0.01, 2.0))
+        a = r.true_angle()
+        unequal = lambda: NeckCommand(name=['neck_joint'], mode=[NeckCommand.VELOCITY], velocity=[0.5, 0.5],
+                                      position=[0.0])
+        for command in (r.velocity_command(0.5, joint='tilt'), unequal):
+            r.wait_for(lambda: False, 1.5, command)  # longer than the errors' 1 s throttle
+            self.assertAlmostEqual(r.true_angle(), a, delta=0.005)  # nothing moved
+        self.assertTrue(r.wait_for(lambda: any("unknown joint 'tilt' (this driver has: neck_joint)" in e for e in errors)
+                                   and any('must have one entry per joint, got 1, 1, 2 and 1' in e for e in errors),
+                                   3.0), errors)
 
 
 if __name__ == '__main__':

@@ -50,6 +50,7 @@ class SimDrive {
 
   double trueAngle() const { return motor_.position(); }      // rad, exact (for the world)
   double trueVelocity() const { return motor_.velocity(); }  // rad/s
+  int nodeId() const { return config_.node_id; }
   cia402::State state() const { return state_; }
   NmtState nmtState() const { return nmt_; }
   bool connected() const { return bus_ && bus_->state() != can::BusState::kClosed; }

@@ -1,24 +1,32 @@
-// CanNeckNodelet: the ROS shell of NeckDriveMaster (binloc_drivers/CanNeckNodelet).
-// Subscribes  neck/command     binloc_msgs/NeckCommand (VELOCITY: rad/s, POSITION: rad)
-// Publishes   joint_states     sensor_msgs/JointState (joint `joint_name`, default neck_joint)
-//             tf               `parent_frame` (neck_link) -> `child_frame` (head), yaw = joint angle
-//             /diagnostics     drive state, bus state and errors, heartbeat age, SDO retries, TPDOs missed, ...
-// Services    ~enable ~disable ~recover (std_srvs/Trigger; each answers once the drive got there,
-//             or with the reason it did not within `service_timeout`)
-// Parameters (private): bus_url (sim:/tmp/binloc_can.sock | socketcan:can0), node_id (1),
-//   sync_period (0.01 s), heartbeat_period_ms (100), sdo_timeout (0.05 s), sdo_retries (3),
-//   boot_timeout (1.0 s), retry_period (1.0 s), counts_per_revolution (409600), position_offset
-//   (0 rad), home_at_start (false), home_position (0 rad), position_min/max (-2.6/2.6 rad),
-//   velocity_max (2.0 rad/s), acceleration_max (8.0 rad/s^2), following_error_window (0.1 rad),
-//   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command),
-//   trace ("" | candump log path | "-"), error_mask (CAN_ERR_* classes delivered, default all
-//   but CAN_ERR_BUSERROR), restart_timeout_ms (2000: bus-off without restart -> reopen),
-//   realtime_priority (0 = normal
-//   scheduling; >0 = SCHED_FIFO, warns and continues if refused), service_timeout (3 s),
-//   joint_name, parent_frame, child_frame.
-// The master runs on its own thread, woken at absolute SYNC deadlines (clock_nanosleep); ROS
+// CanNeckNodelet: the ROS shell of a CanopenNetwork, one CAN bus serving the CiA 402 drives of
+// the head's joints (binloc_drivers/CanNeckNodelet), one NeckDriveMaster per joint.
+// Subscribes  neck/command     binloc_msgs/NeckCommand: name[i] is commanded with mode[i]
+//                              (VELOCITY: velocity[i] rad/s, POSITION: position[i] rad); a
+//                              message naming an unknown joint or with arrays of unequal length
+//                              is refused whole (a throttled error says why)
+// Publishes   joint_states     sensor_msgs/JointState (every joint, stamped with its TPDO's arrival)
+//             tf               per joint parent_frame -> child_frame, a rotation by the joint
+//                              angle about its axis (default: neck_link -> head, yaw)
+//             /diagnostics     per joint ("<joint>: CAN neck drive"): drive state, bus state and
+//                              errors, heartbeat age, SDO retries, TPDOs missed, ...
+// Services    ~enable ~disable ~recover (std_srvs/Trigger, for every joint; each answers once
+//             every drive got there, or with the reason it did not within `service_timeout`)
+// Parameters (private; can_neck_params.h): the bus: bus_url (sim:/tmp/binloc_can.sock |
+//   socketcan:can0), sync_period (0.01 s), retry_period (1.0 s), trace ("" | candump log path
+//   | "-"), error_mask (CAN_ERR_* classes delivered, default all but CAN_ERR_BUSERROR),
+//   restart_timeout_ms (2000: bus-off without restart -> reopen); the joints: ~joints, a list
+//   of {name, node_id, drive parameters, parent_frame, child_frame, axis}; without it one joint
+//   `joint_name` (neck_joint) at node_id (1). Drive parameters, at the top level for every
+//   joint or per joint: heartbeat_period_ms (100), sdo_timeout (0.05 s), sdo_retries (3),
+//   boot_timeout (1.0 s), retry_period, counts_per_revolution (409600), position_offset (0 rad),
+//   home_at_start (false), home_position (0 rad), position_min/max (-2.6/2.6 rad), velocity_max
+//   (2.0 rad/s), acceleration_max (8.0 rad/s^2), following_error_window (0.1 rad),
+//   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command).
+//   realtime_priority (0 = normal scheduling; >0 = SCHED_FIFO, warns and continues if refused),
+//   service_timeout (3 s), parent_frame, child_frame (the first joint's tf).
+// The network runs on its own thread, woken at absolute SYNC deadlines (clock_nanosleep); ROS
 // publishing runs on a ROS timer from status snapshots, never in the SYNC loop.
-#include <binloc_drivers/can/neck_drive_master.h>
+#include <binloc_drivers/can/canopen_network.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <diagnostic_updater/diagnostic_updater.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -33,10 +41,15 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <pluginlib/class_list_macros.hpp>
 #include <thread>
+#include <unordered_map>
+#include <vector>
+
+#include "can_neck_params.h"
 
 namespace binloc_drivers {
 
@@ -61,75 +74,51 @@ class CanNeckNodelet : public nodelet::Nodelet {
   }
 
  private:
+  struct Joint {
+    CanNeckJoint params;
+    NeckDriveMaster* master = nullptr;
+    double last_sample = -1.0;              // TPDO time of the last joint_states entry
+    std::string last_fault, last_note;      // the texts last logged
+  };
+
   void onInit() override {
     ros::NodeHandle& nh = getNodeHandle();
     ros::NodeHandle& pnh = getPrivateNodeHandle();
-    canopen::NeckDriveConfig c;
-    int node_id = 1, sdo_retries = 3, heartbeat_ms = 100;
-    pnh.param<std::string>("bus_url", c.bus_url, c.bus_url);
-    pnh.param("node_id", node_id, node_id);
-    pnh.param("sync_period", c.sync_period_s, c.sync_period_s);
-    pnh.param("heartbeat_period_ms", heartbeat_ms, heartbeat_ms);
-    pnh.param("sdo_timeout", c.sdo.timeout_s, c.sdo.timeout_s);
-    pnh.param("sdo_retries", sdo_retries, sdo_retries);
-    pnh.param("boot_timeout", c.boot_timeout_s, c.boot_timeout_s);
-    pnh.param("retry_period", c.retry_period_s, c.retry_period_s);
-    pnh.param("counts_per_revolution", c.counts_per_revolution, c.counts_per_revolution);
-    pnh.param("position_offset", c.position_offset, c.position_offset);
-    pnh.param("home_at_start", c.home_at_start, c.home_at_start);
-    pnh.param("home_position", c.home_position, c.home_position);
-    pnh.param("position_min", c.limits.position_min, c.limits.position_min);
-    pnh.param("position_max", c.limits.position_max, c.limits.position_max);
-    pnh.param("velocity_max", c.limits.velocity_max, c.limits.velocity_max);
-    pnh.param("acceleration_max", c.limits.acceleration_max, c.limits.acceleration_max);
-    pnh.param("following_error_window", c.following_error_window, c.following_error_window);
-    pnh.param("command_timeout", c.command_timeout_s, c.command_timeout_s);
-    pnh.param<std::string>("trace", c.bus_options.trace_path, "");
-    int error_mask = static_cast<int>(c.bus_options.error_mask);
-    pnh.param("error_mask", error_mask, error_mask);
-    c.bus_options.error_mask = static_cast<can_err_mask_t>(error_mask) & CAN_ERR_MASK;
-    pnh.param("restart_timeout_ms", c.bus_options.restart_timeout_ms, c.bus_options.restart_timeout_ms);
-    std::string mode;
-    pnh.param<std::string>("mode", mode, "velocity");
-    pnh.param("realtime_priority", rt_priority_, 0);
-    pnh.param("service_timeout", service_timeout_, 3.0);
-    pnh.param<std::string>("joint_name", joint_name_, "neck_joint");
-    pnh.param<std::string>("parent_frame", parent_frame_, "neck_link");
-    pnh.param<std::string>("child_frame", child_frame_, "head");
-
-    std::string why;
-    if (!can::isValidBusUrl(c.bus_url, &why)) return refuse(why);
-    if (node_id < 1 || node_id > 127) return refuse("node_id must be 1..127, got " + std::to_string(node_id));
-    if (!(c.sync_period_s >= 0.001 && c.sync_period_s <= 0.1)) return refuse("sync_period must be in [0.001, 0.1] s");
-    if (heartbeat_ms < 0 || heartbeat_ms > 65535) return refuse("heartbeat_period_ms must be 0..65535");
-    if (!(c.limits.position_min < c.limits.position_max) || c.limits.velocity_max <= 0 ||
-        c.limits.acceleration_max <= 0) {
-      return refuse("need position_min < position_max, velocity_max > 0, acceleration_max > 0");
+    XmlRpc::XmlRpcValue params;
+    ros::param::get(pnh.getNamespace(), params);  // the whole private namespace; none: defaults
+    CanNeckParams p;
+    const std::string why = parseCanNeckParams(params, &p);
+    if (!why.empty()) return refuse(why);
+    rt_priority_ = p.realtime_priority;
+    service_timeout_ = p.service_timeout;
+    network_.reset(new canopen::CanopenNetwork(p.network));
+    std::string ids;
+    for (const CanNeckJoint& j : p.joints) {
+      joints_.emplace_back();
+      joints_.back().params = j;
+      joints_.back().master = &network_->addDrive(j.drive);
+      by_name_[j.name] = &joints_.back();
+      ids += (ids.empty() ? "" : ", ") + std::to_string(j.drive.node_id);
+      known_ += (known_.empty() ? "" : ", ") + j.name;
     }
-    if (c.counts_per_revolution <= 0 || c.command_timeout_s <= 0 || sdo_retries < 0 || c.sdo.timeout_s <= 0) {
-      return refuse("counts_per_revolution, command_timeout and sdo_timeout must be > 0, sdo_retries >= 0");
-    }
-    if (mode != "velocity" && mode != "position") return refuse("mode must be velocity or position, got " + mode);
-    c.start_in_position_mode = mode == "position";
-    c.node_id = static_cast<uint8_t>(node_id);
-    c.sdo.max_retries = sdo_retries;
-    c.heartbeat_period_ms = heartbeat_ms;
-    master_.reset(new NeckDriveMaster(c));
-
+    const double sync_period = p.network.sync_period_s;
     joint_pub_ = nh.advertise<sensor_msgs::JointState>("joint_states", 10);
     command_sub_ = nh.subscribe("neck/command", 10, &CanNeckNodelet::onCommand, this);
     tf_.reset(new tf2_ros::TransformBroadcaster());
     updater_.reset(new diagnostic_updater::Updater(nh, pnh));
-    updater_->setHardwareID("canopen node " + std::to_string(node_id) + " on " + c.bus_url);
-    updater_->add("CAN neck drive", this, &CanNeckNodelet::diagnose);
+    updater_->setHardwareID("canopen node " + ids + " on " + p.network.bus_url);
+    for (Joint& j : joints_) {
+      updater_->add(j.params.name + ": CAN neck drive",
+                    [this, &j](diagnostic_updater::DiagnosticStatusWrapper& d) { diagnose(j, d); });
+    }
     enable_srv_ = pnh.advertiseService("enable", &CanNeckNodelet::onEnable, this);
     disable_srv_ = pnh.advertiseService("disable", &CanNeckNodelet::onDisable, this);
     recover_srv_ = pnh.advertiseService("recover", &CanNeckNodelet::onRecover, this);
-    publish_timer_ = nh.createWallTimer(ros::WallDuration(c.sync_period_s), &CanNeckNodelet::onPublish, this);
+    publish_timer_ = nh.createWallTimer(ros::WallDuration(sync_period), &CanNeckNodelet::onPublish, this);
     running_ = true;
-    thread_ = std::thread(&CanNeckNodelet::syncLoop, this, c.sync_period_s);
-    NODELET_INFO("CanNeckNodelet: drive node %d on %s, SYNC every %.1f ms; starts disabled (call ~enable)",
-                 node_id, c.bus_url.c_str(), c.sync_period_s * 1e3);
+    thread_ = std::thread(&CanNeckNodelet::syncLoop, this, sync_period);
+    NODELET_INFO("CanNeckNodelet: joints %s (drive nodes %s) on %s, SYNC every %.1f ms; starts disabled (call ~enable)",
+                 known_.c_str(), ids.c_str(), p.network.bus_url.c_str(), sync_period * 1e3);
   }
 
   void refuse(const std::string& why) { NODELET_FATAL("CanNeckNodelet: %s; not starting", why.c_str()); }
@@ -154,60 +143,91 @@ class CanNeckNodelet : public nodelet::Nodelet {
         ++next.tv_sec;
       }
       clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr);
-      master_->step(monotonicNow());
+      network_->step(monotonicNow());
     }
   }
 
+  // All or nothing: a message that cannot be obeyed entirely moves no joint.
   void onCommand(const binloc_msgs::NeckCommand::ConstPtr& msg) {
     const double now = monotonicNow();
-    if (msg->mode == binloc_msgs::NeckCommand::POSITION) {
-      if (!std::isfinite(msg->position)) return warnBadCommand("position is not finite");
-      master_->commandPosition(msg->position, now);
-    } else if (msg->mode == binloc_msgs::NeckCommand::VELOCITY) {
-      if (!std::isfinite(msg->velocity)) return warnBadCommand("velocity is not finite");
-      master_->commandVelocity(msg->velocity, now);
-    } else {
-      warnBadCommand("unknown mode " + std::to_string(msg->mode) + " (VELOCITY=0, POSITION=1)");
+    const size_t n = msg->name.size();
+    if (msg->mode.size() != n || msg->velocity.size() != n || msg->position.size() != n) {
+      return refuseCommand("name, mode, velocity and position must have one entry per joint, got " +
+                           std::to_string(n) + ", " + std::to_string(msg->mode.size()) + ", " +
+                           std::to_string(msg->velocity.size()) + " and " + std::to_string(msg->position.size()));
+    }
+    for (size_t i = 0; i < n; ++i) {
+      const std::string& name = msg->name[i];
+      if (!by_name_.count(name)) return refuseCommand("unknown joint '" + name + "' (this driver has: " + known_ + ")");
+      const uint8_t mode = msg->mode[i];
+      if (mode != binloc_msgs::NeckCommand::POSITION && mode != binloc_msgs::NeckCommand::VELOCITY) {
+        return refuseCommand("joint '" + name + "': unknown mode " + std::to_string(mode) + " (VELOCITY=0, POSITION=1)");
+      }
+      const bool position = mode == binloc_msgs::NeckCommand::POSITION;
+      if (!std::isfinite(position ? msg->position[i] : msg->velocity[i])) {
+        return refuseCommand("joint '" + name + "': " + (position ? "position" : "velocity") + " is not finite");
+      }
+    }
+    for (size_t i = 0; i < n; ++i) {
+      NeckDriveMaster* m = by_name_.at(msg->name[i])->master;
+      if (msg->mode[i] == binloc_msgs::NeckCommand::POSITION) {
+        m->commandPosition(msg->position[i], now);
+      } else {
+        m->commandVelocity(msg->velocity[i], now);
+      }
     }
   }
 
-  void warnBadCommand(const std::string& why) {
-    NODELET_WARN_THROTTLE(1.0, "CanNeckNodelet: ignoring neck command: %s", why.c_str());
+  void refuseCommand(const std::string& why) {
+    NODELET_ERROR_THROTTLE(1.0, "CanNeckNodelet: refusing neck/command: %s", why.c_str());
   }
 
   void onPublish(const ros::WallTimerEvent&) {
-    const NeckDriveStatus s = master_->status();
-    if (s.fault_text != last_fault_) {
-      if (!s.fault_text.empty()) NODELET_ERROR("CanNeckNodelet: %s", s.fault_text.c_str());
-      last_fault_ = s.fault_text;
-    }
-    if (s.note != last_note_) {
-      if (!s.note.empty()) NODELET_WARN("CanNeckNodelet: %s", s.note.c_str());
-      last_note_ = s.note;
-    }
-    if (s.sample_time >= 0.0 && s.sample_time != last_sample_) {
-      last_sample_ = s.sample_time;
-      // Stamp with the time the TPDO arrived, not the time of this timer.
-      const ros::Time stamp = ros::Time::now() - ros::Duration(std::max(0.0, monotonicNow() - s.sample_time));
-      sensor_msgs::JointState js;
-      js.header.stamp = stamp;
-      js.name.push_back(joint_name_);
+    sensor_msgs::JointState js;
+    double newest = -1.0;
+    for (Joint& j : joints_) {
+      const NeckDriveStatus s = j.master->status();
+      const char* name = j.params.name.c_str();
+      if (s.fault_text != j.last_fault) {
+        if (!s.fault_text.empty()) NODELET_ERROR("CanNeckNodelet: %s: %s", name, s.fault_text.c_str());
+        j.last_fault = s.fault_text;
+      }
+      if (s.note != j.last_note) {
+        if (!s.note.empty()) NODELET_WARN("CanNeckNodelet: %s: %s", name, s.note.c_str());
+        j.last_note = s.note;
+      }
+      if (s.sample_time < 0.0 || s.sample_time == j.last_sample) continue;
+      j.last_sample = s.sample_time;
+      newest = std::max(newest, s.sample_time);
+      js.name.push_back(j.params.name);
       js.position.push_back(s.position);
       js.velocity.push_back(s.velocity);
-      joint_pub_.publish(js);
+      if (j.params.child_frame.empty()) continue;
       geometry_msgs::TransformStamped t;
-      t.header.stamp = stamp;
-      t.header.frame_id = parent_frame_;
-      t.child_frame_id = child_frame_;
-      t.transform.rotation.z = std::sin(0.5 * s.position);
-      t.transform.rotation.w = std::cos(0.5 * s.position);
+      t.header.stamp = stampOf(s.sample_time);
+      t.header.frame_id = j.params.parent_frame;
+      t.child_frame_id = j.params.child_frame;
+      const double half = 0.5 * s.position;
+      t.transform.rotation.x = j.params.axis[0] * std::sin(half);
+      t.transform.rotation.y = j.params.axis[1] * std::sin(half);
+      t.transform.rotation.z = j.params.axis[2] * std::sin(half);
+      t.transform.rotation.w = std::cos(half);
       tf_->sendTransform(t);
+    }
+    if (!js.name.empty()) {
+      // The drives answer one SYNC: stamped with the latest TPDO's arrival, not this timer's.
+      js.header.stamp = stampOf(newest);
+      joint_pub_.publish(js);
     }
     updater_->update();
   }
 
-  void diagnose(diagnostic_updater::DiagnosticStatusWrapper& d) {
-    const NeckDriveStatus s = master_->status();
+  static ros::Time stampOf(double sample_time) {
+    return ros::Time::now() - ros::Duration(std::max(0.0, monotonicNow() - sample_time));
+  }
+
+  void diagnose(const Joint& j, diagnostic_updater::DiagnosticStatusWrapper& d) {
+    const NeckDriveStatus s = j.master->status();
     using diagnostic_msgs::DiagnosticStatus;
     const bool enabled = s.drive_state == cia402::State::kOperationEnabled;
     if (s.fault) {
@@ -251,23 +271,34 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("last event", s.note);
   }
 
-  // Waits (in the service thread, never in the SYNC loop) until `reached` or the time-out.
-  bool awaitState(const std::function<bool(const NeckDriveStatus&)>& reached, std::string* message) {
+  // Asks every joint's master, then waits (in the service thread, never in the SYNC loop) until
+  // every one is `reached` or the time-out.
+  bool forAll(void (NeckDriveMaster::*request)(), const std::function<bool(const NeckDriveStatus&)>& reached,
+              std::string* message) {
+    for (Joint& j : joints_) (j.master->*request)();
     const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(service_timeout_);
-    NeckDriveStatus s;
-    while (ros::WallTime::now() < end) {
-      s = master_->status();
-      if (reached(s)) {
-        *message = std::string("drive ") + cia402::stateName(s.drive_state);
-        return true;
-      }
+    for (;;) {
+      bool all = true;
+      for (const Joint& j : joints_) all = all && reached(j.master->status());
+      if (all || ros::WallTime::now() >= end) break;
       ros::WallDuration(0.01).sleep();
     }
-    char within[48];
-    std::snprintf(within, sizeof(within), "not reached within %.1f s: phase ", service_timeout_);
-    *message = within + std::string(canopen::phaseName(s.phase)) + ", drive " + cia402::stateName(s.drive_state) +
+    bool ok = true;
+    message->clear();
+    for (const Joint& j : joints_) {
+      const NeckDriveStatus s = j.master->status();
+      const bool there = reached(s);
+      ok = ok && there;
+      std::string line = std::string("drive ") + cia402::stateName(s.drive_state);
+      if (!there) {
+        char within[48];
+        std::snprintf(within, sizeof(within), "not reached within %.1f s: phase ", service_timeout_);
+        line = within + std::string(canopen::phaseName(s.phase)) + ", drive " + cia402::stateName(s.drive_state) +
                (s.fault_text.empty() ? "" : ", " + s.fault_text);
-    return false;
+      }
+      *message += (message->empty() ? "" : "; ") + (joints_.size() > 1 ? j.params.name + ": " : "") + line;
+    }
+    return ok;
   }
 
   static bool operationEnabled(const NeckDriveStatus& s) {
@@ -275,31 +306,30 @@ class CanNeckNodelet : public nodelet::Nodelet {
   }
 
   bool onEnable(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    master_->enable();
-    res.success = awaitState(operationEnabled, &res.message);
+    res.success = forAll(&NeckDriveMaster::enable, operationEnabled, &res.message);
     return true;
   }
 
   bool onDisable(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    master_->disable();
-    res.success = awaitState([](const NeckDriveStatus& s) {
+    res.success = forAll(&NeckDriveMaster::disable, [](const NeckDriveStatus& s) {
       return s.drive_state != cia402::State::kOperationEnabled && s.drive_state != cia402::State::kQuickStopActive;
     }, &res.message);
     return true;
   }
 
   bool onRecover(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    master_->recover();
-    res.success = awaitState(operationEnabled, &res.message);
+    res.success = forAll(&NeckDriveMaster::recover, operationEnabled, &res.message);
     return true;
   }
 
-  std::unique_ptr<NeckDriveMaster> master_;
+  std::unique_ptr<canopen::CanopenNetwork> network_;
+  std::deque<Joint> joints_;  // a deque: the name index and the diagnostics keep pointers to them
+  std::unordered_map<std::string, const Joint*> by_name_;
+  std::string known_;         // the joints' names, for the command's refusals
   std::thread thread_;
   std::atomic<bool> running_{false};
   int rt_priority_ = 0;
-  double service_timeout_ = 3.0, last_sample_ = -1.0;
-  std::string joint_name_, parent_frame_, child_frame_, last_fault_, last_note_;
+  double service_timeout_ = 3.0;
   ros::Publisher joint_pub_;
   ros::Subscriber command_sub_;
   ros::ServiceServer enable_srv_, disable_srv_, recover_srv_;

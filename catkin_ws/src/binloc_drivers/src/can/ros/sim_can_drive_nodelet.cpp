@@ -1,13 +1,17 @@
-// SimCanDriveNodelet: a simulated CiA 402 neck drive (SimDrive) inside a nodelet manager
-// (binloc_drivers/SimCanDriveNodelet). It stands in for the motor in the simulated world and
-// publishes the true joint angle there.
+// SimCanDriveNodelet: simulated CiA 402 drives (SimDrive), one per node id, on one simulated
+// bus inside a nodelet manager (binloc_drivers/SimCanDriveNodelet). They stand in for the
+// head's motors in the simulated world and publish the true joint angles there.
 // Publishes   truth_topic (/sim/neck_truth) sensor_msgs/JointState: the exact angle and rate of
-//             the simulated joint (joint `joint_name`, default neck_joint), at truth_rate Hz.
-// Services    ~inject_following_error ~inject_over_current ~stop_heartbeat (std_srvs/Trigger)
-// Parameters (private): bus_url (sim:/tmp/binloc_can.sock), node_id (1), initial_position (0 rad),
+//             every simulated joint (in the order of node_ids), at truth_rate Hz.
+// Services    ~inject_following_error ~inject_over_current ~stop_heartbeat (std_srvs/Trigger):
+//             into the drive whose node id the parameter ~fault_node names when called (0, the
+//             default: every drive).
+// Parameters (private): bus_url (sim:/tmp/binloc_can.sock), node_ids (list; default [node_id],
+//   node_id 1), joint_names (list, one per node id; default [joint_name] for one drive, joint
+//   neck_joint, else joint_<node id>), initial_position (0 rad, every drive),
 //   counts_per_revolution (409600), stop_min / stop_max (-3 / 3 rad, mechanical end stops),
-//   truth_topic, truth_rate (100 Hz), joint_name, realtime_priority (0; > 0: SCHED_FIFO for the
-//   drive's thread, so that a loaded machine does not delay its heartbeat and PDOs).
+//   truth_topic, truth_rate (100 Hz), realtime_priority (0; > 0: SCHED_FIFO for the drives'
+//   thread, so that a loaded machine does not delay their heartbeats and PDOs).
 #include <binloc_drivers/can/sim_drive.h>
 #include <nodelet/nodelet.h>
 #include <poll.h>
@@ -17,6 +21,7 @@
 #include <std_srvs/Trigger.h>
 #include <time.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -41,35 +46,56 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
     canopen::SimDriveConfig c;
     int node_id = 1;
     double rate = 100.0;
-    std::string topic;
+    std::string topic, joint_name;
+    std::vector<int> node_ids;
     pnh.param<std::string>("bus_url", c.bus_url, c.bus_url);
     pnh.param("node_id", node_id, node_id);
+    pnh.param("node_ids", node_ids, std::vector<int>{node_id});
     pnh.param("initial_position", c.initial_position, c.initial_position);
     pnh.param("counts_per_revolution", c.counts_per_revolution, c.counts_per_revolution);
     pnh.param("stop_min", c.motor.stop_min, c.motor.stop_min);
     pnh.param("stop_max", c.motor.stop_max, c.motor.stop_max);
     pnh.param<std::string>("truth_topic", topic, "/sim/neck_truth");
     pnh.param("truth_rate", rate, rate);
-    pnh.param<std::string>("joint_name", joint_name_, "neck_joint");
+    pnh.param<std::string>("joint_name", joint_name, "neck_joint");
     pnh.param("realtime_priority", rt_priority_, 0);
     std::string why;
-    if (!can::isValidBusUrl(c.bus_url, &why) || node_id < 1 || node_id > 127 || rate <= 0.0 ||
+    std::vector<int> unique = node_ids;
+    std::sort(unique.begin(), unique.end());
+    const bool ids_ok = !node_ids.empty() && unique.front() >= 1 && unique.back() <= 127 &&
+                        std::adjacent_find(unique.begin(), unique.end()) == unique.end();
+    for (int id : node_ids) {
+      joint_names_.push_back(node_ids.size() == 1 ? joint_name : "joint_" + std::to_string(id));
+    }
+    pnh.param("joint_names", joint_names_, joint_names_);
+    if (!can::isValidBusUrl(c.bus_url, &why) || !ids_ok || joint_names_.size() != node_ids.size() || rate <= 0.0 ||
         c.counts_per_revolution <= 0.0 || !(c.motor.stop_min < c.motor.stop_max)) {
-      NODELET_FATAL("SimCanDriveNodelet: bad parameters (%s; node_id 1..127, truth_rate > 0, "
-                    "counts_per_revolution > 0, stop_min < stop_max); not starting",
+      NODELET_FATAL("SimCanDriveNodelet: bad parameters (%s; node_ids distinct in 1..127, one joint_names entry "
+                    "per node id, truth_rate > 0, counts_per_revolution > 0, stop_min < stop_max); not starting",
                     why.empty() ? "bus_url ok" : why.c_str());
       return;
     }
-    c.node_id = static_cast<uint8_t>(node_id);
-    drive_.reset(new SimDrive(c));
+    std::string ids;
+    for (int id : node_ids) {
+      c.node_id = static_cast<uint8_t>(id);
+      drives_.emplace_back(new SimDrive(c));
+      ids += (ids.empty() ? "" : ", ") + std::to_string(id);
+    }
+    truth_.resize(drives_.size());
     truth_pub_ = getNodeHandle().advertise<sensor_msgs::JointState>(topic, 10);
     auto fault_service = [&](const std::string& name, SimDrive::Fault f) {
       services_.push_back(pnh.advertiseService<std_srvs::Trigger::Request, std_srvs::Trigger::Response>(
           name, [this, f, name](std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+            int node = 0;
+            getPrivateNodeHandle().param("fault_node", node, 0);
             std::lock_guard<std::mutex> lock(mutex_);
-            pending_.push_back(f);
-            res.success = true;
-            res.message = name + " injected";
+            res.success = false;
+            for (const auto& d : drives_) {
+              if (node != 0 && d->nodeId() != node) continue;
+              pending_.push_back({d.get(), f});
+              res.success = true;
+            }
+            res.message = res.success ? name + " injected" : "no drive with node id " + std::to_string(node) + " (fault_node)";
             return true;
           }));
     };
@@ -79,7 +105,7 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
     truth_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(1.0 / rate), &SimCanDriveNodelet::publishTruth, this);
     running_ = true;
     thread_ = std::thread(&SimCanDriveNodelet::loop, this);
-    NODELET_INFO("SimCanDriveNodelet: node %d on %s, truth on %s", node_id, c.bus_url.c_str(), topic.c_str());
+    NODELET_INFO("SimCanDriveNodelet: nodes %s on %s, truth on %s", ids.c_str(), c.bus_url.c_str(), topic.c_str());
   }
 
   static double now() {
@@ -96,38 +122,55 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
         NODELET_WARN("SimCanDriveNodelet: SCHED_FIFO %d refused; normal scheduling", rt_priority_);
       }
     }
+    std::vector<pollfd> fds(drives_.size());
     while (running_) {
-      pollfd p{drive_->fd(), POLLIN, 0};
-      ::poll(&p, 1, 1);  // answer SYNC as it arrives; integrate at least every millisecond
-      std::vector<SimDrive::Fault> faults;
+      for (size_t i = 0; i < drives_.size(); ++i) fds[i] = pollfd{drives_[i]->fd(), POLLIN, 0};
+      ::poll(fds.data(), fds.size(), 1);  // answer SYNC as it arrives; integrate at least every millisecond
+      std::vector<PendingFault> faults;
       {
         std::lock_guard<std::mutex> lock(mutex_);
         faults.swap(pending_);
       }
       const double t = now();
-      for (SimDrive::Fault f : faults) drive_->inject(f, t);
-      drive_->step(t);
-      angle_ = drive_->trueAngle();
-      rate_ = drive_->trueVelocity();
+      for (const PendingFault& f : faults) f.drive->inject(f.fault, t);
+      std::lock_guard<std::mutex> lock(truth_mutex_);
+      for (size_t i = 0; i < drives_.size(); ++i) {
+        drives_[i]->step(t);
+        truth_[i] = {drives_[i]->trueAngle(), drives_[i]->trueVelocity()};
+      }
     }
   }
 
   void publishTruth(const ros::WallTimerEvent&) {
     sensor_msgs::JointState js;
     js.header.stamp = ros::Time::now();
-    js.name.push_back(joint_name_);
-    js.position.push_back(angle_);
-    js.velocity.push_back(rate_);
+    js.name = joint_names_;
+    {
+      std::lock_guard<std::mutex> lock(truth_mutex_);
+      for (const Truth& t : truth_) {
+        js.position.push_back(t.angle);
+        js.velocity.push_back(t.rate);
+      }
+    }
     truth_pub_.publish(js);
   }
 
-  std::unique_ptr<SimDrive> drive_;
+  struct PendingFault {
+    SimDrive* drive;
+    SimDrive::Fault fault;
+  };
+  struct Truth {
+    double angle = 0.0, rate = 0.0;
+  };
+
+  std::vector<std::unique_ptr<SimDrive>> drives_;
   std::thread thread_;
   std::atomic<bool> running_{false};
-  std::atomic<double> angle_{0.0}, rate_{0.0};
-  std::mutex mutex_;
-  std::vector<SimDrive::Fault> pending_;
-  std::string joint_name_;
+  std::mutex mutex_;  // guards pending_
+  std::vector<PendingFault> pending_;
+  std::mutex truth_mutex_;  // guards truth_
+  std::vector<Truth> truth_;
+  std::vector<std::string> joint_names_;
   int rt_priority_ = 0;
   ros::Publisher truth_pub_;
   std::vector<ros::ServiceServer> services_;
