@@ -1,7 +1,7 @@
 // The SYNC path allocates nothing in steady state: CanopenNetwork::step() with two drives
 // (read, dispatch, each NeckDriveMaster's step, RPDOs, the SYNC, the status publication), in
-// velocity mode, in position mode and while a drive fault is latched and its text is read by
-// another caller between the periods, as the ROS diagnostics do.
+// velocity mode, in position mode and while a fault is latched (the drive's, a lost heartbeat)
+// and its text is read by another caller between the periods, as the ROS diagnostics do.
 #include <gtest/gtest.h>
 
 #include "binloc/testing/count_allocations.h"
@@ -33,7 +33,7 @@ struct CountingRig : NetworkRig {
 };
 }  // namespace
 
-TEST(NetworkNoAlloc, StepAllocatesNothingInVelocityAndPositionModeAndWithAFaultLatched) {
+TEST(NetworkNoAlloc, StepAllocatesNothingInVelocityAndPositionModeAndWithFaultsLatched) {
   CountingRig r;
   ASSERT_TRUE(r.bringUp());
   ASSERT_TRUE(r.enable());
@@ -56,4 +56,13 @@ TEST(NetworkNoAlloc, StepAllocatesNothingInVelocityAndPositionModeAndWithAFaultL
   }), 0) << "fault latched";
   EXPECT_NE(text.find("0x8611 following error"), std::string::npos) << text;  // the fault was there all along
   EXPECT_TRUE(r.enabled(1));
+
+  // The other latched fault, found by the master itself: a lost heartbeat (quick stop).
+  r.drive(1)->inject(SimDrive::Fault::kHeartbeatStop, r.t_);
+  ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master(1)->status().phase == MasterPhase::kHeartbeatLost; }));
+  EXPECT_EQ(r.countOver(0.2, 0.5, [&] {
+    r.master(1)->commandPosition(0.3, r.t_);
+    text = r.master(1)->status().fault_text;
+  }), 0) << "heartbeat lost";
+  EXPECT_NE(text.find("heartbeat lost"), std::string::npos) << text;
 }
