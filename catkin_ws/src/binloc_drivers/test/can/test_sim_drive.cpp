@@ -27,7 +27,8 @@ constexpr uint8_t kNode = 9;
 
 class DriveBench {
  public:
-  DriveBench() : path_(binloc_drivers::test::uniqueSocketPath("drive")), bus_(path_) {
+  explicit DriveBench(const std::function<void(SimDriveConfig&)>& configure = nullptr)
+      : path_(binloc_drivers::test::uniqueSocketPath("drive")), bus_(path_) {
     bus_.start();
     client_ = CanBus::open("sim:" + path_);
     SimDriveConfig c;
@@ -35,6 +36,7 @@ class DriveBench {
     c.node_id = kNode;
     c.motor.stop_min = -1.0;
     c.motor.stop_max = 1.0;
+    if (configure) configure(c);
     drive_.reset(new SimDrive(c));
     sdo_.reset(new SdoClient(kNode, SdoClient::Options{0.05, 0}, [this](const can_frame& f) { return send(f); }));
     tick(0.001);
@@ -164,8 +166,22 @@ void enable(DriveBench& b, int8_t mode) {
 }
 }  // namespace
 
-TEST(SimDrive, LosingSyncFaultsWithinThreeCycles) {
+TEST(SimDrive, LosingSyncAloneIsNoFaultAsInCia402) {
   DriveBench b;
+  enable(b, cia402::kModeProfileVelocity);
+  for (int i = 0; i < 10; ++i) {
+    if (i > 0) b.tick(0.009);
+    b.sync();
+  }
+  b.received_.clear();
+  b.tick(0.5);  // 50 cycles of 0x1006 without SYNC
+  EXPECT_EQ(b.drive_->state(), State::kOperationEnabled);
+  EXPECT_TRUE(b.take(0x080 + kNode).empty());  // no EMCY
+}
+
+// The opt-in private SYNC watchdog some drives have.
+TEST(SimDrive, LosingSyncFaultsWithinThreeCyclesWhenItsSyncTimeoutIsSet) {
+  DriveBench b([](SimDriveConfig& c) { c.sync_timeout_cycles = 3.0; });
   enable(b, cia402::kModeProfileVelocity);
   for (int i = 0; i < 10; ++i) {
     if (i > 0) b.tick(0.009);
@@ -213,4 +229,89 @@ TEST(SimDrive, EndStopHoldsTheJointAndSetsInternalLimit) {
   EXPECT_NEAR(b.drive_->trueAngle(), 1.0, 1e-9);
   EXPECT_EQ(b.drive_->trueVelocity(), 0.0);
   EXPECT_TRUE(b.drive_->objects().get(0x6041, 0) & cia402::kSwInternalLimit);
+}
+
+namespace {
+// The master's heartbeat (node 127) every 50 ms from t_ = from until t_ = to.
+void masterHeartbeats(DriveBench& b, double to) {
+  while (b.t_ < to - 1e-9) {
+    b.send(makeHeartbeat(127, NmtState::kOperational));
+    b.tick(0.05);
+  }
+}
+}  // namespace
+
+TEST(SimDrive, ConsumerTimeOutAppliesTheAbortConnectionOptionWithinTheConsumerTime) {
+  struct Case {
+    uint16_t option;
+    State after;  // once the reaction has run its course
+  };
+  for (const Case& k : {Case{1, State::kFault}, Case{2, State::kSwitchOnDisabled}, Case{3, State::kSwitchOnDisabled}}) {
+    DriveBench b;
+    b.write(0x1016, 1, (127u << 16) | 150u, 4);  // consume node 127's heartbeat, 150 ms
+    b.write(0x6007, 0, k.option, 2);
+    enable(b, cia402::kModeProfileVelocity);
+    b.write(0x60FF, 0, static_cast<uint32_t>(std::lround(0.5 * 409600 / (2 * M_PI))), 4);
+    const double start = b.t_;
+    // Moving, with SYNC every 10 ms and the master's heartbeat every 50 ms: it keeps going.
+    for (int i = 0; i < 60; ++i) {
+      if (i % 5 == 0) b.send(makeHeartbeat(127, NmtState::kOperational));
+      b.sync();
+      b.tick(0.009);
+    }
+    ASSERT_EQ(b.drive_->state(), State::kOperationEnabled) << "option " << k.option;
+    ASSERT_GT(b.drive_->trueVelocity(), 0.4);
+    const double last_heartbeat = start + 0.55;  // the 12th heartbeat, at i = 55
+    b.received_.clear();
+    // The master dies: nothing more on the bus. Operation enabled ends within the consumer time.
+    while (b.drive_->state() == State::kOperationEnabled && b.t_ < last_heartbeat + 1.0) b.tick(0.001);
+    EXPECT_LE(b.t_ - last_heartbeat, 0.150 + 0.002) << "option " << k.option;
+    EXPECT_GT(b.t_ - last_heartbeat, 0.150 - 0.002) << "option " << k.option;
+    const std::vector<can_frame> emcy = b.take(0x080 + kNode);
+    ASSERT_EQ(emcy.size(), 1u) << "option " << k.option;
+    EXPECT_EQ(getLe(emcy[0].data, 2), 0x8130u);  // heartbeat error
+    EXPECT_TRUE(emcy[0].data[2] & 0x10);          // error register: communication
+    b.tick(0.5);
+    EXPECT_EQ(b.drive_->state(), k.after) << "option " << k.option;
+    EXPECT_NEAR(b.drive_->trueVelocity(), 0.0, 1e-6) << "option " << k.option;
+  }
+}
+
+TEST(SimDrive, ConsumerIsArmedByTheFirstHeartbeatOnly) {
+  DriveBench b;
+  b.write(0x1016, 1, (127u << 16) | 150u, 4);
+  enable(b, cia402::kModeProfileVelocity);
+  b.tick(0.5);  // no heartbeat of node 127 yet: nothing to supervise (CiA 301)
+  EXPECT_EQ(b.drive_->state(), State::kOperationEnabled);
+  masterHeartbeats(b, b.t_ + 0.5);
+  EXPECT_EQ(b.drive_->state(), State::kOperationEnabled);
+  b.tick(0.2);
+  EXPECT_NE(b.drive_->state(), State::kOperationEnabled);
+}
+
+TEST(SimDrive, ADriveWithoutAConsumerRefusesItsObjects) {
+  DriveBench b([](SimDriveConfig& c) { c.heartbeat_consumer = false; });
+  ASSERT_TRUE(b.sdo_->upload(0x1016, 1, b.t_));
+  while (b.sdo_->busy()) b.tick(0.001);
+  EXPECT_EQ(b.sdo_->result().abort_code, sdo::kAbortNoObject);
+}
+
+TEST(SimDrive, CyclicSynchronousVelocityFollowsTheTargetVelocityAtOnce) {
+  DriveBench b([](SimDriveConfig& c) {
+    c.supported_modes = (1u << (cia402::kModeCyclicSyncPosition - 1)) | (1u << (cia402::kModeCyclicSyncVelocity - 1));
+  });
+  EXPECT_EQ(b.drive_->objects().get(0x6502, 0), 0x180);
+  enable(b, cia402::kModeCyclicSyncVelocity);
+  b.write(0x60FF, 0, static_cast<uint32_t>(std::lround(0.4 * 409600 / (2 * M_PI))), 4);
+  for (int i = 0; i < 30; ++i) {
+    b.sync();
+    b.tick(0.009);
+  }
+  EXPECT_EQ(b.drive_->objects().get(0x6061, 0), cia402::kModeCyclicSyncVelocity);
+  EXPECT_NEAR(b.drive_->trueVelocity(), 0.4, 0.01);
+  // Profile velocity is not offered: 0x6060 = 3 is refused.
+  std::vector<uint8_t> d{static_cast<uint8_t>(cia402::kModeProfileVelocity)};
+  ASSERT_TRUE(b.sdo_->download(0x6060, 0, d, b.t_));
+  while (b.sdo_->busy()) b.tick(0.001);
+  EXPECT_EQ(b.sdo_->result().abort_code, sdo::kAbortValueRange);
 }

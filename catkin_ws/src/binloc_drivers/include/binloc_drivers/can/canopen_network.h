@@ -4,7 +4,9 @@
 // responses), lets every master write its RPDOs and SDO requests, and sends ONE SYNC per
 // period whatever the number of drives: a second joint adds a node, not a second socket.
 // step(now) is the whole period (read / update / write), never blocking, allocation-free in
-// steady state; call it every sync_period_s from one thread. ROS-free.
+// steady state; call it every sync_period_s from one thread. It also produces the master's
+// heartbeat (master_node_id, every master_heartbeat_ms), which the drives consume (0x1016) to
+// stop by themselves when the master dies. ROS-free.
 #pragma once
 
 #include <binloc_drivers/can/can_bus.h>
@@ -23,6 +25,8 @@ struct CanopenNetworkConfig {
   can::BusOptions bus_options;      // no filters given: only the drives' COB-IDs are received
   double sync_period_s = 0.01;      // the SYNC period, written to every drive's 0x1006
   double reconnect_period_s = 1.0;  // bus absent or lost: open it again this often
+  int master_node_id = 127;         // the master's own node id, for its heartbeat (no drive may use it)
+  int master_heartbeat_ms = 50;     // the master's heartbeat period (CiA 301 producer)
 
   // "" if usable, else one line naming the first bad parameter (as CanNeckNodelet's parameter
   // of that name) and the remedy.
@@ -39,6 +43,9 @@ class CanopenNetwork {
   // std::logic_error once the bus is open.
   NeckDriveMaster& addDrive(const NeckDriveConfig& drive);
   void step(double now);
+  // Clean shutdown (the nodelet unloading): every drive disabled (RPDO1 with disable voltage
+  // and a SYNC to apply it) and sent to NMT pre-operational. Call after the last step().
+  void shutdown();
 
   size_t size() const { return masters_.size(); }
   NeckDriveMaster& drive(size_t i) { return *masters_[i]; }
@@ -55,7 +62,7 @@ class CanopenNetwork {
   std::unique_ptr<can::CanBus> bus_;
   std::vector<std::unique_ptr<NeckDriveMaster>> masters_;
   std::array<NeckDriveMaster*, 128> by_node_{};  // node id -> its master, nullptr if none
-  double next_open_ = 0.0;
+  double next_open_ = 0.0, next_heartbeat_ = 0.0;
   bool bus_off_ = false;
   uint64_t sync_count_ = 0;
 };

@@ -29,7 +29,7 @@ constexpr uint16_t kCmdShutdown = 0x0006, kCmdSwitchOn = 0x0007, kCmdEnableOpera
                    kCmdDisableVoltage = 0x0000, kCmdQuickStop = 0x0002, kCmdDisableOperation = 0x0007;
 
 // Modes of operation 0x6060 / 0x6061 used here.
-constexpr int8_t kModeProfileVelocity = 3, kModeCyclicSyncPosition = 8;
+constexpr int8_t kModeProfileVelocity = 3, kModeCyclicSyncPosition = 8, kModeCyclicSyncVelocity = 9;
 
 State decodeStatusword(uint16_t statusword);
 uint16_t statusBits(State s);  // the state-defining statusword bits (drive side)

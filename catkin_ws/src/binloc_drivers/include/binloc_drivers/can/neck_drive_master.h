@@ -9,6 +9,14 @@
 // step() allocates nothing: texts are formatted once per event and copied into the status
 // only when they change.
 //
+// Master loss: the network produces the master's own heartbeat; the bring-up makes the drive
+// consume it (0x1016, master_heartbeat_timeout_ms) and sets its reaction (0x6007,
+// connection_loss_reaction), so that a drive whose master died stops by itself. A drive
+// without 0x1016 is offered node guarding (0x100C/0x100D, answered by guard requests every
+// heartbeat period); a drive with neither is run, and status().master_loss says it cannot
+// detect a dead master. shutdownFrames() (a clean unload) disables the drive and sets it
+// pre-operational.
+//
 // Safety: starts disabled; enable() is needed to move. Any fault (drive EMCY / fault state,
 // heartbeat lost, bus lost) stops motion and is reported in status(); enable() does not clear
 // a fault, recover() does (fault reset edge, or a new bring-up when the drive was lost). After
@@ -56,6 +64,8 @@ struct NeckDriveConfig {
   bool resume_after_comm_outage = true;   // bus-off / reconnection: re-enable (fault-reset once)
                                           // a drive that was enabled before
   int max_fault_reset_pulses = 5;
+  int master_heartbeat_timeout_ms = 150;  // the drive's consumer time for the master (0x1016)
+  int connection_loss_reaction = 3;       // 0x6007: 1 fault, 2 disable voltage, 3 quick stop
 
   // "" if usable, else one line naming the first bad parameter (as CanNeckNodelet's parameter
   // of that name) and the remedy.
@@ -86,6 +96,10 @@ struct NeckDriveStatus {
            emcy_count = 0, sync_count = 0;  // SYNCs this drive took part in
   uint64_t tpdos_missed = 0;  // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
   std::string device_name;
+  std::string modes;        // the operation modes chosen from 0x6502 for each kind of command
+  std::string master_loss;  // how the drive detects a dead master (or that it cannot)
+  std::string units;        // the position units read from the drive and checked
+  bool detects_master_loss = true;  // false: neither 0x1016 nor node guarding (master_loss says so)
 };
 
 class NeckDriveMaster {
@@ -121,7 +135,7 @@ class NeckDriveMaster {
     bool enable = false, disable = false, recover = false;
   };
 
-  NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, Sender send);
+  NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, uint8_t master_node_id, Sender send);
 
   // The network's calls, in this order each period: the bus events and this node's frames,
   // step(), then endCycle() once the period's SYNC went out (or did not).
@@ -131,6 +145,10 @@ class NeckDriveMaster {
   void onFrame(const can_frame& f, double now);
   bool step(double now);  // true if it wrote its RPDOs: it takes part in this period's SYNC
   void endCycle(bool sync_sent, const can::CanBus* bus, double now);
+  // Clean shutdown: an RPDO1 with disable voltage (applied on the SYNC the network sends
+  // next), then NMT enter pre-operational for this node.
+  void shutdownFrames();
+  void sendNmtPreOperational();
 
   void takeRequests(double now);
   void enterResetting(double now);
@@ -138,6 +156,9 @@ class NeckDriveMaster {
   void buildConfiguration();
   void advanceConfiguration(double now);
   bool checkUpload(const ConfigStep& s, uint32_t value, std::string* why);
+  void onOptionalRefused(const ConfigStep& s);
+  bool checkUnits(std::string* why);
+  double predictedPosition(double actual) const;
   void supervise(double now);
   void control(double now);
   void writeRpdos();
@@ -149,6 +170,7 @@ class NeckDriveMaster {
 
   NeckDriveConfig config_;
   double sync_period_s_;
+  uint8_t master_node_id_;
   Sender send_;
   SdoClient sdo_;
   JointSetpoint setpoint_;
@@ -163,6 +185,14 @@ class NeckDriveMaster {
   std::string bus_url_, fault_text_, note_, device_name_, last_emcy_;
   bool bringup_fault_ = false;  // fault_text_ is about the bus or the bring-up
   uint64_t emcy_count_ = 0, sync_count_ = 0, tpdos_missed_ = 0;
+  // From the bring-up: modes chosen from 0x6502, master-loss detection, position units.
+  int8_t velocity_op_mode_ = cia402::kModeProfileVelocity, position_op_mode_ = cia402::kModeCyclicSyncPosition;
+  bool consumer_ok_ = true, reaction_ok_ = true, guarding_ = false;
+  double next_guard_ = 0.0;
+  int guard_ms_ = 0, guard_factor_ = 0;
+  uint32_t units_[6] = {};       // 0x608F:1-2, 0x6091:1-2, 0x6092:1-2 as read
+  bool units_read_[6] = {};
+  std::string modes_text_, master_loss_text_, units_text_;
   bool awaiting_tpdo_ = false;  // a SYNC went out while running and its TPDO2 has not come yet
 
   // Drive image (from TPDOs and heartbeats).
@@ -179,6 +209,7 @@ class NeckDriveMaster {
   int fault_reset_pulses_ = 0;
   bool has_command_ = false, position_mode_ = false, watchdog_stopped_ = true;
   double command_value_ = 0.0, command_time_ = -1.0;
+  double target_position_ = 0.0;  // rad, sent in 0x607A (the setpoint in CSP, else the prediction)
   int8_t mode_ = cia402::kModeProfileVelocity;
   uint16_t controlword_ = cia402::kCmdDisableVoltage;
   cia402::State last_state_ = cia402::State::kUnknown;

@@ -5,7 +5,8 @@
 // bus-off of a node for a time (error frame CAN_ERR_BUSOFF, its traffic cut both ways, then
 // CAN_ERR_RESTARTED, as a controller with restart-ms does), and disconnecting a node.
 // Nodes are addressed by the CANopen node id they transmit with (learned from their heartbeat,
-// EMCY, TPDO and SDO-response COB-IDs), "master" (nodes that never sent such a frame) or "all".
+// EMCY, TPDO and SDO-response COB-IDs), "master" (nodes that sent NMT or SYNC, or never sent a
+// frame naming a node id) or "all".
 // ROS-free; runs its own thread.
 #pragma once
 
@@ -69,7 +70,8 @@ class SimCanBus {
  private:
   struct Client {
     int fd;
-    int node_id = -1;  // learned CANopen node id, -1 = none seen (a master)
+    int node_id = -1;  // learned CANopen node id, -1 = none seen or the master
+    bool master = false;  // sent NMT or SYNC
     bool bus_off = false;
     Clock::time_point bus_off_until{};
   };

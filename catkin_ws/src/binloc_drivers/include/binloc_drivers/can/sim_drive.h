@@ -4,9 +4,13 @@
 // 0x6040, 0x6041, 0x605A, 0x605C, 0x6060, 0x6061, 0x6064, 0x6065, 0x6066, 0x606C, 0x607A, 0x607D,
 // 0x6083, 0x6084, 0x6085, 0x60FF, 0x6502, and 0x2000 a writable label), SDO server, NMT slave
 // with boot-up, heartbeat producer, RPDOs applied and TPDOs sent on SYNC, the 402 power state
-// machine, profile velocity (3) and cyclic synchronous position (8) on a MotorModel, end stops,
-// following-error supervision, SYNC-loss supervision (3 communication cycles, 0x1006), and
-// injectable faults, each announced by its EMCY:
+// machine, profile velocity (3), cyclic synchronous position (8) and velocity (9) on a
+// MotorModel (the modes offered in 0x6502 are configurable), end stops, following-error
+// supervision, position units (0x608F, 0x6091, 0x6092), heartbeat consumer (0x1016, CiA 301)
+// with the abort-connection reaction (0x6007, CiA 402): a consumed heartbeat silent for its
+// consumer time raises EMCY 0x8130 and applies 0x6007 in operation enabled. As CiA 402 says
+// nothing of SYNC loss, SYNC supervision is off unless sync_timeout_cycles is set. Injectable
+// faults, each announced by its EMCY:
 //   following error  EMCY 0x8611, fault reaction (quick-stop ramp) then Fault;
 //   over-current     EMCY 0x2310, torque off at once then Fault;
 //   heartbeat stop   the producer falls silent (no EMCY: a node whose heartbeat died cannot be
@@ -35,6 +39,14 @@ struct SimDriveConfig {
   double position_gain = 30.0;              // 1/s, CSP position loop
   MotorParams motor;
   double reconnect_period_s = 0.5;          // bus lost: try again this often
+  // 0x6502: the operation modes offered (bit m-1 for mode m); 6060 refuses the others.
+  uint32_t supported_modes = (1u << (cia402::kModeProfileVelocity - 1)) |
+                             (1u << (cia402::kModeCyclicSyncPosition - 1)) |
+                             (1u << (cia402::kModeCyclicSyncVelocity - 1));
+  bool heartbeat_consumer = true;  // offers 0x1016 and 0x6007 (false: a drive without them)
+  // A private SYNC watchdog some drives have (EMCY 0x8100, fault after this many 0x1006
+  // cycles without SYNC while enabled); 0 = none, as CiA 402 requires none.
+  double sync_timeout_cycles = 0.0;
 };
 
 class SimDrive {
@@ -74,6 +86,8 @@ class SimDrive {
   long counts(double rad) const;
   double radians(double counts) const;
   bool pdoValid(uint16_t comm_index) const;
+  void superviseConsumers(double now);
+  void abortConnection(double now);
 
   SimDriveConfig config_;
   std::unique_ptr<can::CanBus> bus_;
@@ -95,6 +109,8 @@ class SimDrive {
   bool internal_limit_ = false;        // statusword bit 11: end stop or software limit
   bool ever_connected_ = false;
   unsigned sync_count_ = 0;
+  static constexpr int kConsumers = 2;  // 0x1016:1-2
+  double consumer_seen_[kConsumers] = {-1.0, -1.0};  // last heartbeat of each entry's node; -1: not armed
 };
 
 }  // namespace canopen

@@ -192,8 +192,13 @@ void SimCanBus::handleFrame(int from, const can_frame& f) {
   Client* sender = nullptr;
   for (Client& x : clients_) if (x.fd == from) sender = &x;
   if (!sender) return;
+  // The node that sends NMT commands or SYNC is the master, whatever its own heartbeat's id.
+  const bool from_master = !(f.can_id & (CAN_EFF_FLAG | CAN_ERR_FLAG | CAN_RTR_FLAG)) &&
+                           (f.can_id == 0x000 || f.can_id == 0x080);
+  if (from_master) sender->master = true;
   const int id = transmitterNodeId(f);
-  if (id > 0) sender->node_id = id;
+  if (id > 0 && !sender->master) sender->node_id = id;
+  if (sender->master) sender->node_id = -1;
   if (sender->bus_off) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++stats_.cut_by_bus_off;

@@ -1,5 +1,6 @@
 #include <binloc_drivers/can/canopen_network.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -17,6 +18,14 @@ std::string CanopenNetworkConfig::validate() const {
     return "retry_period must be a finite time > 0 s (how often a lost bus is opened again), got " +
            std::to_string(reconnect_period_s);
   }
+  if (master_node_id < 1 || master_node_id > 127) {
+    return "master_node_id must be 1..127 (the master's own node id, for its heartbeat), got " +
+           std::to_string(master_node_id);
+  }
+  if (master_heartbeat_ms < 1 || master_heartbeat_ms > 65535) {
+    return "master_heartbeat_ms must be 1..65535 (the master's heartbeat period, consumed by the drives), got " +
+           std::to_string(master_heartbeat_ms);
+  }
   if (bus_options.restart_timeout_ms < 0) {
     return "restart_timeout_ms must be >= 0 (0: never reopen on bus-off, wait for the controller's restart)";
   }
@@ -32,11 +41,21 @@ NeckDriveMaster& CanopenNetwork::addDrive(const NeckDriveConfig& drive) {
   if (drive.node_id < 1 || drive.node_id > 127) {
     throw std::invalid_argument("node_id must be 1..127, got " + std::to_string(drive.node_id));
   }
+  if (drive.node_id == config_.master_node_id) {
+    throw std::invalid_argument("node_id " + std::to_string(drive.node_id) +
+                                " is the master's own (master_node_id): give the drive or the master another");
+  }
+  if (drive.master_heartbeat_timeout_ms <= config_.master_heartbeat_ms) {
+    throw std::invalid_argument("master_heartbeat_timeout_ms (" + std::to_string(drive.master_heartbeat_timeout_ms) +
+                                ") must exceed master_heartbeat_ms (" + std::to_string(config_.master_heartbeat_ms) +
+                                "): the drive would time out between two heartbeats");
+  }
   if (by_node_[drive.node_id]) {
     throw std::invalid_argument("node_id " + std::to_string(drive.node_id) +
                                 " is already on this bus: give every drive its own node id");
   }
-  masters_.emplace_back(new NeckDriveMaster(drive, config_.sync_period_s, [this](const can_frame& f) { return send(f); }));
+  masters_.emplace_back(new NeckDriveMaster(drive, config_.sync_period_s,
+                                                   static_cast<uint8_t>(config_.master_node_id), [this](const can_frame& f) { return send(f); }));
   by_node_[drive.node_id] = masters_.back().get();
   return *masters_.back();
 }
@@ -63,6 +82,7 @@ void CanopenNetwork::open(double now) {
     return;
   }
   bus_off_ = false;
+  next_heartbeat_ = now;
   for (const auto& m : masters_) m->onBusOpened(config_.bus_url, now);
 }
 
@@ -99,9 +119,20 @@ void CanopenNetwork::step(double now) {
   bool cyclic = false;
   for (const auto& m : masters_) cyclic = m->step(now) || cyclic;
   // One SYNC for all the drives, after every RPDO: they apply them on it and answer with TPDOs.
+  if (bus_ && !bus_off_ && now >= next_heartbeat_) {
+    send(makeHeartbeat(static_cast<uint8_t>(config_.master_node_id), NmtState::kOperational));
+    next_heartbeat_ = std::max(next_heartbeat_ + config_.master_heartbeat_ms * 1e-3, now);
+  }
   const bool sent = cyclic && !bus_off_ && send(makeSync());
   if (sent) ++sync_count_;
   for (const auto& m : masters_) m->endCycle(sent, bus_.get(), now);
+}
+
+void CanopenNetwork::shutdown() {
+  if (!bus_ || bus_off_) return;
+  for (const auto& m : masters_) m->shutdownFrames();
+  send(makeSync());  // the RPDOs are synchronous: this SYNC applies the disable voltage
+  for (const auto& m : masters_) m->sendNmtPreOperational();
 }
 
 }  // namespace canopen

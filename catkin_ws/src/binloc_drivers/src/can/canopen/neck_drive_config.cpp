@@ -51,6 +51,14 @@ std::string NeckDriveConfig::validate() const {
   if (!positive(command_timeout_s)) {
     return "command_timeout must be a time > 0 s (the command watchdog; 0.3 s by default)" + got(command_timeout_s);
   }
+  if (master_heartbeat_timeout_ms < 1 || master_heartbeat_timeout_ms > 65535) {
+    return "master_heartbeat_timeout_ms must be 1..65535 (0x1016: how long the drive waits for the master's "
+           "heartbeat before connection_loss_reaction), got " + std::to_string(master_heartbeat_timeout_ms);
+  }
+  if (connection_loss_reaction < 1 || connection_loss_reaction > 3) {
+    return "connection_loss_reaction must be 1 (fault), 2 (disable voltage) or 3 (quick stop) (0x6007: what the drive "
+           "does when the master is gone), got " + std::to_string(connection_loss_reaction);
+  }
   if (max_fault_reset_pulses < 1) {
     return "max_fault_reset_pulses must be >= 1, got " + std::to_string(max_fault_reset_pulses);
   }

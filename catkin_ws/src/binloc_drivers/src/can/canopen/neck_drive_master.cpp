@@ -17,6 +17,27 @@ std::string hex(uint32_t v, int digits) {
   return b;
 }
 
+const char* modeName(int8_t m) {
+  switch (m) {
+    case cia402::kModeProfileVelocity: return "profile velocity (3)";
+    case cia402::kModeCyclicSyncPosition: return "cyclic synchronous position (8)";
+    case cia402::kModeCyclicSyncVelocity: return "cyclic synchronous velocity (9)";
+  }
+  return "none";
+}
+
+const char* reactionName(int code) {
+  switch (code) {
+    case 1: return "fault (1)";
+    case 2: return "disable voltage (2)";
+    case 3: return "quick stop (3)";
+  }
+  return "no action (0)";
+}
+
+// 0x608F:1-2, 0x6091:1-2, 0x6092:1-2, in the order of units_.
+constexpr uint16_t kUnitIndex[6] = {0x608F, 0x608F, 0x6091, 0x6091, 0x6092, 0x6092};
+
 std::string seconds(double s) {
   char b[32];
   std::snprintf(b, sizeof(b), "%.2f s", s);
@@ -37,9 +58,11 @@ const char* phaseName(MasterPhase p) {
   return "?";
 }
 
-NeckDriveMaster::NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, Sender send)
+NeckDriveMaster::NeckDriveMaster(const NeckDriveConfig& config, double sync_period_s, uint8_t master_node_id,
+                                 Sender send)
     : config_(config),
       sync_period_s_(sync_period_s),
+      master_node_id_(master_node_id),
       send_(std::move(send)),
       sdo_(static_cast<uint8_t>(config.node_id), config.sdo, [this](const can_frame& f) { return this->send(f); }),
       setpoint_(config.limits) {
@@ -111,6 +134,15 @@ bool NeckDriveMaster::step(double now) {
       phase_ == MasterPhase::kStarting) {  // SYNC from the start: TPDOs answer it
     control(now);
     writeRpdos();
+    if (guarding_ && !bus_off_ && now >= next_guard_) {
+      // Node guarding (a drive without a heartbeat consumer): the request is the drive's sign
+      // of life of its master, the answer ours of the drive (taken as its heartbeat).
+      can_frame g{};
+      g.can_id = (kCobHeartbeat + static_cast<canid_t>(config_.node_id)) | CAN_RTR_FLAG;
+      g.can_dlc = 1;
+      send(g);
+      next_guard_ = now + guard_ms_ * 1e-3;
+    }
   }
   return in_cycle_;
 }
@@ -124,7 +156,9 @@ void NeckDriveMaster::takeRequests(double now) {
   }
   if (in.has_command) {
     if (!has_command_ || in.position_mode != position_mode_) {
-      // Mode change: continue from where the joint is, at the speed the setpoint had.
+      // Mode change: continue from where the joint is, at the speed the setpoint had; the
+      // first target is then the joint's position at this SYNC, the next in the sequence of
+      // 0x607A values sent so far (control()).
       setpoint_.reset(toJoint(static_cast<double>(position_counts_)), setpoint_.velocity());
     }
     has_command_ = true;
@@ -193,7 +227,11 @@ void NeckDriveMaster::onFrame(const can_frame& f, double now) {
     last_heartbeat_ = now;
     nmt_ = nmt;
     if (nmt == NmtState::kBootUp) {
-      if (phase_ != MasterPhase::kResetting) {
+      if (phase_ == MasterPhase::kConfiguring) {
+        // A second boot-up while configuring (its power-on one crossed our NMT reset): start the
+        // configuration again; nothing was enabled yet.
+        enabled_before_outage_ = false;
+      } else if (phase_ != MasterPhase::kResetting) {
         // A reboot nobody asked for (power loss, emergency stop): never resume motion by itself.
         note_ = "drive node " + std::to_string(id) +
                 " rebooted unexpectedly (power loss or emergency stop?): reconfiguring it, disabled until enable";
@@ -245,6 +283,7 @@ void NeckDriveMaster::enterResetting(double now) {
 void NeckDriveMaster::enterConfiguring(double now) {
   phase_ = MasterPhase::kConfiguring;
   sdo_.cancel();
+  have_tpdo1_ = have_tpdo2_ = false;  // the image of the drive before its boot-up is stale
   buildConfiguration();
   step_index_ = 0;
   deadline_ = now;
@@ -256,13 +295,24 @@ void NeckDriveMaster::buildConfiguration() {
   auto read = [&](const std::string& what, uint16_t i, uint8_t s, bool optional = false) {
     steps_.push_back(ConfigStep{what, true, i, s, 0, 0, optional});
   };
-  auto write = [&](const std::string& what, uint16_t i, uint8_t s, uint32_t v, uint8_t size) {
-    steps_.push_back(ConfigStep{what, false, i, s, v, size, false});
+  auto write = [&](const std::string& what, uint16_t i, uint8_t s, uint32_t v, uint8_t size, bool optional = false) {
+    steps_.push_back(ConfigStep{what, false, i, s, v, size, optional});
   };
   read("device type", 0x1000, 0);
   read("device name", 0x1008, 0, true);
   read("supported drive modes", 0x6502, 0);
+  for (int k = 0; k < 6; ++k) {
+    units_read_[k] = false;
+    read("position units " + hex(kUnitIndex[k], 4) + ":" + std::to_string(k % 2 + 1), kUnitIndex[k],
+         static_cast<uint8_t>(k % 2 + 1), true);
+  }
   write("heartbeat producer time", 0x1017, 0, static_cast<uint32_t>(config_.heartbeat_period_ms), 2);
+  consumer_ok_ = reaction_ok_ = true;
+  guarding_ = false;
+  write("heartbeat consumer time for the master", 0x1016, 1,
+        (static_cast<uint32_t>(master_node_id_) << 16) | static_cast<uint32_t>(config_.master_heartbeat_timeout_ms), 4,
+        true);
+  write("abort connection option", 0x6007, 0, static_cast<uint32_t>(config_.connection_loss_reaction), 2, true);
   write("communication cycle period", 0x1006, 0, static_cast<uint32_t>(std::lround(sync_period_s_ * 1e6)), 4);
   struct Pdo {
     const char* name;
@@ -308,14 +358,30 @@ bool NeckDriveMaster::checkUpload(const ConfigStep& s, uint32_t v, std::string* 
     return false;
   }
   if (s.index == 0x6502) {
-    const bool pv = v & (1u << (cia402::kModeProfileVelocity - 1));
-    const bool csp = v & (1u << (cia402::kModeCyclicSyncPosition - 1));
-    if (!pv || !csp) {
-      *why = "drive lacks profile velocity (3) or cyclic synchronous position (8): 0x6502 = " + hex(v, 8);
+    // Velocity commands in PV, else CSV, else CSP; position commands in CSP, else CSV, else PV.
+    // The master's setpoint does the profile in every case (see control()).
+    const auto offers = [v](int8_t m) { return (v & (1u << (m - 1))) != 0; };
+    const int8_t pv = cia402::kModeProfileVelocity, csp = cia402::kModeCyclicSyncPosition,
+                 csv = cia402::kModeCyclicSyncVelocity;
+    velocity_op_mode_ = offers(pv) ? pv : offers(csv) ? csv : offers(csp) ? csp : 0;
+    position_op_mode_ = offers(csp) ? csp : offers(csv) ? csv : offers(pv) ? pv : 0;
+    if (velocity_op_mode_ == 0) {
+      *why = "drive node " + std::to_string(config_.node_id) +
+             " offers none of profile velocity (3), cyclic synchronous position (8) or velocity (9): 0x6502 = " +
+             hex(v, 8);
       return false;
+    }
+    modes_text_ = std::string("velocity commands in ") + modeName(velocity_op_mode_) + ", position commands in " +
+                  modeName(position_op_mode_) + " (0x6502 = " + hex(v, 8) + ")";
+  }
+  for (int k = 0; k < 6; ++k) {
+    if (s.index == kUnitIndex[k] && s.sub == k % 2 + 1) {
+      units_[k] = v;
+      units_read_[k] = true;
     }
   }
   if (s.index == 0x6064) {
+    if (!checkUnits(why)) return false;
     const long counts = static_cast<int32_t>(v);
     position_counts_ = counts;
     if (config_.home_at_start) {
@@ -327,6 +393,62 @@ bool NeckDriveMaster::checkUpload(const ConfigStep& s, uint32_t v, std::string* 
   return true;
 }
 
+bool NeckDriveMaster::checkUnits(std::string* why) {
+  // Position units per joint revolution (the joint is the gear's output shaft): the feed
+  // constant 0x6092 when the drive has the factor group, else encoder increments per motor
+  // revolution 0x608F times motor revolutions per shaft revolution 0x6091.
+  const auto ratio = [this](int k) {
+    return units_read_[k] && units_read_[k + 1] && units_[k + 1] != 0
+               ? static_cast<double>(units_[k]) / static_cast<double>(units_[k + 1]) : -1.0;
+  };
+  const double resolution = ratio(0), gear = ratio(2), feed = ratio(4);
+  double per_rev = -1.0;
+  std::string from;
+  if (feed > 0.0) {
+    per_rev = feed;
+    from = "feed constant 0x6092 = " + std::to_string(units_[4]) + "/" + std::to_string(units_[5]);
+  } else if (resolution > 0.0 && gear > 0.0) {
+    per_rev = resolution * gear;
+    from = "encoder resolution 0x608F = " + std::to_string(units_[0]) + "/" + std::to_string(units_[1]) +
+           " x gear ratio 0x6091 = " + std::to_string(units_[2]) + "/" + std::to_string(units_[3]);
+  } else {
+    units_text_ = "not checked: the drive has neither 0x6092 nor 0x608F with 0x6091; counts_per_revolution " +
+                  std::to_string(config_.counts_per_revolution) + " assumed";
+    return true;
+  }
+  char b[96];
+  std::snprintf(b, sizeof(b), "%.6g position units per joint revolution", per_rev);
+  units_text_ = std::string(b) + " (" + from + ")";
+  if (std::fabs(per_rev - config_.counts_per_revolution) > 1e-6 * config_.counts_per_revolution) {
+    char c[64];
+    std::snprintf(c, sizeof(c), "%.6g", config_.counts_per_revolution);
+    *why = "drive node " + std::to_string(config_.node_id) + " counts " + units_text_ +
+           " but counts_per_revolution is " + c + ": set counts_per_revolution to the drive's value (or the drive's "
+           "factor group to the parameter's); not starting with mismatched position units";
+    return false;
+  }
+  return true;
+}
+
+void NeckDriveMaster::onOptionalRefused(const ConfigStep& s) {
+  if (s.index == 0x1016) {
+    // No heartbeat consumer: offer node guarding instead, the drive's life time covering the
+    // same master time-out.
+    consumer_ok_ = false;
+    guarding_ = true;
+    guard_ms_ = config_.heartbeat_period_ms > 0 ? config_.heartbeat_period_ms : 100;
+    guard_factor_ = std::max(2, (config_.master_heartbeat_timeout_ms + guard_ms_ - 1) / guard_ms_);
+    const auto at = steps_.begin() + static_cast<long>(step_index_) + 1;
+    steps_.insert(at, {ConfigStep{"node guarding guard time", false, 0x100C, 0, static_cast<uint32_t>(guard_ms_), 2, true},
+                       ConfigStep{"node guarding life time factor", false, 0x100D, 0,
+                                  static_cast<uint32_t>(guard_factor_), 1, true}});
+  } else if (s.index == 0x100C || s.index == 0x100D) {
+    guarding_ = false;
+  } else if (s.index == 0x6007) {
+    reaction_ok_ = false;
+  }
+}
+
 void NeckDriveMaster::advanceConfiguration(double now) {
   if (sdo_.busy()) {
     sdo_.step(now);
@@ -335,7 +457,7 @@ void NeckDriveMaster::advanceConfiguration(double now) {
   if (sdo_.done()) {
     const SdoClient::Result r = sdo_.result();
     sdo_.clearResult();
-    const ConfigStep& s = steps_[step_index_];
+    const ConfigStep s = steps_[step_index_];  // a copy: onOptionalRefused() may insert steps
     if (!r.ok && (!s.optional || r.abort_code == sdo::kAbortTimeout)) {
       if (r.abort_code == sdo::kAbortTimeout) {
         fail(MasterPhase::kResetting, "drive node " + std::to_string(config_.node_id) +
@@ -348,6 +470,7 @@ void NeckDriveMaster::advanceConfiguration(double now) {
       next_try_ = now + config_.retry_period_s;
       return;
     }
+    if (!r.ok) onOptionalRefused(s);
     if (r.ok && s.read) {
       uint32_t v = 0;
       for (size_t i = 0; i < r.data.size() && i < 4; ++i) v |= static_cast<uint32_t>(r.data[i]) << (8 * i);
@@ -365,6 +488,21 @@ void NeckDriveMaster::advanceConfiguration(double now) {
     ++step_index_;
   }
   if (step_index_ == steps_.size()) {
+    const std::string reaction =
+        reaction_ok_ ? reactionName(config_.connection_loss_reaction) : "the drive's own (it has no 0x6007)";
+    if (consumer_ok_) {
+      master_loss_text_ = "drive consumes the master's heartbeat (node " + std::to_string(master_node_id_) + ", " +
+                          std::to_string(config_.master_heartbeat_timeout_ms) + " ms, 0x1016); reaction " + reaction;
+    } else if (guarding_) {
+      master_loss_text_ = "drive has no heartbeat consumer (0x1016): node guarding every " +
+                          std::to_string(guard_ms_) + " ms, life time factor " + std::to_string(guard_factor_) +
+                          "; reaction " + reaction;
+    } else {
+      master_loss_text_ = "drive node " + std::to_string(config_.node_id) +
+                          " cannot detect a dead master: it has neither a heartbeat consumer (0x1016) nor node "
+                          "guarding (0x100C); if binloc dies it keeps its last command: wire a hardware stop";
+    }
+    next_guard_ = now;
     send(makeNmt(NmtCommand::kStart, static_cast<uint8_t>(config_.node_id)));
     phase_ = MasterPhase::kStarting;
     deadline_ = now + config_.boot_timeout_s;
@@ -473,15 +611,19 @@ void NeckDriveMaster::control(double now) {
   // Setpoint: follows the command within the limits only while operation is enabled.
   if (state != State::kOperationEnabled || goal != cia402::Goal::kEnabled) {
     setpoint_.reset(actual, 0.0);
+    target_position_ = actual;
     watchdog_stopped_ = true;
     return;
   }
   watchdog_stopped_ = !has_command_ || now - command_time_ > config_.command_timeout_s;
-  mode_ = position_mode_ ? cia402::kModeCyclicSyncPosition : cia402::kModeProfileVelocity;
-  if (!position_mode_) {
-    // Braking distances from the real joint, predicted over the loop's dead time: the TPDO
-    // position is one period old and this velocity takes effect at the next SYNC.
-    setpoint_.setPosition(actual + 2.0 * dt * setpoint_.velocity());
+  mode_ = position_mode_ ? position_op_mode_ : velocity_op_mode_;
+  const bool drive_follows_position = mode_ == cia402::kModeCyclicSyncPosition;
+  // Where the joint is at this period's SYNC: the TPDO sampled it one period ago, since when
+  // it moved at the velocity sent then.
+  const double at_sync = actual + dt * setpoint_.velocity();
+  if (!drive_follows_position) {
+    // The drive follows a velocity: braking distances from the real joint (predictedPosition).
+    setpoint_.setPosition(predictedPosition(actual));
   }
   if (watchdog_stopped_) {
     setpoint_.followVelocity(0.0, dt);
@@ -490,6 +632,16 @@ void NeckDriveMaster::control(double now) {
   } else {
     setpoint_.followVelocity(command_value_, dt);
   }
+  // 0x607A: in CSP the setpoint; otherwise the joint's own position, so that a switch to CSP
+  // continues the sequence of targets without a jump (a drive interpolating between targets
+  // would take a jump for a reversal).
+  target_position_ = drive_follows_position ? setpoint_.position() : at_sync;
+}
+
+double NeckDriveMaster::predictedPosition(double actual) const {
+  // Over the loop's dead time: the TPDO position is one period old and the velocity sent now
+  // takes effect at the next SYNC.
+  return actual + 2.0 * sync_period_s_ * setpoint_.velocity();
 }
 
 void NeckDriveMaster::writeRpdos() {
@@ -501,12 +653,25 @@ void NeckDriveMaster::writeRpdos() {
   r1.data[2] = static_cast<uint8_t>(mode_);
   r2.can_id = kCobRpdo2 + static_cast<canid_t>(config_.node_id);
   r2.can_dlc = 8;
-  putLe(r2.data, static_cast<uint32_t>(static_cast<int32_t>(toCounts(setpoint_.position()))), 4);
+  putLe(r2.data, static_cast<uint32_t>(static_cast<int32_t>(toCounts(target_position_))), 4);
   const double cpr = config_.counts_per_revolution / kTwoPi;
   putLe(r2.data + 4, static_cast<uint32_t>(static_cast<int32_t>(std::lround(setpoint_.velocity() * cpr))), 4);
   send(r1);
   send(r2);
   in_cycle_ = true;
+}
+
+void NeckDriveMaster::shutdownFrames() {
+  enable_requested_ = false;
+  if (!bus_open_ || bus_off_ || phase_ == MasterPhase::kBusDown) return;
+  controlword_ = cia402::kCmdDisableVoltage;
+  if (phase_ == MasterPhase::kRunning || phase_ == MasterPhase::kStarting || phase_ == MasterPhase::kHeartbeatLost) {
+    writeRpdos();
+  }
+}
+
+void NeckDriveMaster::sendNmtPreOperational() {
+  if (bus_open_ && !bus_off_) send(makeNmt(NmtCommand::kEnterPreOperational, static_cast<uint8_t>(config_.node_id)));
 }
 
 void NeckDriveMaster::endCycle(bool sync_sent, const can::CanBus* bus, double now) {
@@ -562,6 +727,10 @@ void NeckDriveMaster::publish(double now, const can::CanBus* bus) {
   s.sync_count = sync_count_;
   s.tpdos_missed = tpdos_missed_;
   copyIfChanged(s.device_name, device_name_);
+  copyIfChanged(s.modes, modes_text_);
+  copyIfChanged(s.master_loss, master_loss_text_);
+  copyIfChanged(s.units, units_text_);
+  s.detects_master_loss = consumer_ok_ || guarding_;
 }
 
 }  // namespace canopen

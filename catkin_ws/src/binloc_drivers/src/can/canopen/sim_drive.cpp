@@ -38,6 +38,10 @@ void SimDrive::buildObjectDictionary() {
   od_.add(0x1001, 0, 1, ro, false, 0);
   od_.add(0x1006, 0, 4, rw, false, 0);           // communication cycle period, us
   od_.addString(0x1008, 0, co, "binloc simulated CiA 402 neck drive");
+  if (config_.heartbeat_consumer) {
+    od_.add(0x1016, 0, 1, co, false, kConsumers);  // heartbeat consumer: (node << 16) | time ms
+    for (uint8_t s = 1; s <= kConsumers; ++s) od_.add(0x1016, s, 4, rw, false, 0);
+  }
   od_.add(0x1017, 0, 2, rw, false, 0);           // heartbeat producer time, ms
   od_.add(0x1018, 0, 1, co, false, 4);
   od_.add(0x1018, 1, 4, co, false, 0);           // vendor id: not registered
@@ -62,6 +66,7 @@ void SimDrive::buildObjectDictionary() {
   }
   od_.addString(0x2000, 0, rw, "");              // free label (exercises segmented download)
   od_.add(0x603F, 0, 2, ro, true, 0);
+  if (config_.heartbeat_consumer) od_.add(0x6007, 0, 2, rw, false, 1, true);  // abort connection: fault
   od_.add(0x6040, 0, 2, rw, true, 0);
   od_.add(0x6041, 0, 2, ro, true, cia402::statusBits(State::kSwitchOnDisabled));
   od_.add(0x605A, 0, 2, rw, false, 2, true);     // quick stop: ramp, then switch on disabled
@@ -80,8 +85,18 @@ void SimDrive::buildObjectDictionary() {
   od_.add(0x6084, 0, 4, rw, false, counts(20.0));
   od_.add(0x6085, 0, 4, rw, false, counts(40.0));
   od_.add(0x60FF, 0, 4, rw, true, 0, true);
-  od_.add(0x6502, 0, 4, ro, false, (1u << (cia402::kModeProfileVelocity - 1)) |
-                                       (1u << (cia402::kModeCyclicSyncPosition - 1)));
+  od_.add(0x6502, 0, 4, ro, false, config_.supported_modes);
+  // Position units: increments, one joint revolution = counts_per_revolution (direct drive).
+  const auto cpr = static_cast<int64_t>(std::llround(config_.counts_per_revolution));
+  od_.add(0x608F, 0, 1, co, false, 2);
+  od_.add(0x608F, 1, 4, rw, false, cpr);  // encoder increments
+  od_.add(0x608F, 2, 4, rw, false, 1);    //   per motor revolution
+  od_.add(0x6091, 0, 1, co, false, 2);
+  od_.add(0x6091, 1, 4, rw, false, 1);    // motor revolutions
+  od_.add(0x6091, 2, 4, rw, false, 1);    //   per shaft revolution
+  od_.add(0x6092, 0, 1, co, false, 2);
+  od_.add(0x6092, 1, 4, rw, false, cpr);  // feed (position units)
+  od_.add(0x6092, 2, 4, rw, false, 1);    //   per shaft revolution
 }
 
 bool SimDrive::pdoValid(uint16_t comm_index) const {
@@ -118,8 +133,12 @@ uint32_t SimDrive::validateWrite(const ObjectEntry& e, const std::vector<uint8_t
   }
   if (e.index == 0x6060) {
     const int8_t mode = static_cast<int8_t>(v);
-    return (mode == 0 || mode == cia402::kModeProfileVelocity || mode == cia402::kModeCyclicSyncPosition)
+    return (mode == 0 || (mode > 0 && mode <= 32 && (config_.supported_modes & (1u << (mode - 1)))))
                ? 0 : sdo::kAbortValueRange;
+  }
+  if (e.index == 0x6007) {
+    const int16_t code = static_cast<int16_t>(v);
+    return (code >= 0 && code <= 3) ? 0 : sdo::kAbortValueRange;
   }
   return 0;
 }
@@ -136,6 +155,7 @@ void SimDrive::bootUp(double now) {
   next_heartbeat_ = now + od_.get(0x1017, 0) * 1e-3;
   last_sync_ = -1.0;
   pending_rpdo_[0] = pending_rpdo_[1] = false;
+  for (double& seen : consumer_seen_) seen = -1.0;
 }
 
 void SimDrive::step(double now) {
@@ -175,6 +195,15 @@ void SimDrive::step(double now) {
 void SimDrive::onFrame(const can_frame& f, double now) {
   NmtCommand cmd;
   uint8_t node;
+  NmtState hb_state;
+  if (parseHeartbeat(f, &node, &hb_state)) {
+    // Consumer entries are armed by the first heartbeat of their node (CiA 301).
+    for (int i = 0; i < kConsumers && config_.heartbeat_consumer; ++i) {
+      const auto entry = static_cast<uint32_t>(od_.get(0x1016, static_cast<uint8_t>(i + 1)));
+      if ((entry & 0xFFFF) != 0 && ((entry >> 16) & 0x7F) == node) consumer_seen_[i] = now;
+    }
+    return;
+  }
   if (parseNmt(f, &cmd, &node)) {
     if (node == 0 || node == config_.node_id) onNmt(cmd, now);
     return;
@@ -311,7 +340,10 @@ void SimDrive::advance(double now) {
   const bool reset_edge = reset_bit && !last_fault_reset_bit_;
   last_fault_reset_bit_ = reset_bit;
   if (state_ != State::kFaultReactionActive) {
-    const State next = cia402::applyControlword(state_, cw, reset_edge);
+    State next = cia402::applyControlword(state_, cw, reset_edge);
+    // Transition 16 (quick stop active -> operation enabled) only with quick stop options 5-8;
+    // with 0-4 the quick stop ends in switch on disabled whatever the controlword says.
+    if (state_ == State::kQuickStopActive && next == State::kOperationEnabled && od_.get(0x605A, 0) < 5) next = state_;
     if (state_ == State::kFault && next != State::kFault) {
       od_.set(0x603F, 0, 0);
       od_.set(0x1001, 0, 0);
@@ -331,13 +363,14 @@ void SimDrive::advance(double now) {
     }
   }
   const int8_t mode = static_cast<int8_t>(od_.get(0x6060, 0));
-  if (mode == cia402::kModeProfileVelocity || mode == cia402::kModeCyclicSyncPosition) od_.set(0x6061, 0, mode);
+  if (mode > 0 && mode <= 32 && (config_.supported_modes & (1u << (mode - 1)))) od_.set(0x6061, 0, mode);
   const int8_t active_mode = static_cast<int8_t>(od_.get(0x6061, 0));
 
-  // SYNC supervision: an enabled drive that hears no SYNC for 3 cycles stops on a fault.
+  superviseConsumers(now);
+  // Optional private SYNC watchdog (not CiA 402's: off by default).
   const double cycle = od_.get(0x1006, 0) * 1e-6;
-  if (state_ == State::kOperationEnabled && nmt_ == NmtState::kOperational && cycle > 0.0 &&
-      last_sync_ >= 0.0 && now - last_sync_ > 3.0 * cycle) {
+  if (config_.sync_timeout_cycles > 0.0 && state_ == State::kOperationEnabled && nmt_ == NmtState::kOperational &&
+      cycle > 0.0 && last_sync_ >= 0.0 && now - last_sync_ > config_.sync_timeout_cycles * cycle) {
     raiseFault(0x8100, kErrCommunication, false, now);
   }
 
@@ -353,6 +386,10 @@ void SimDrive::advance(double now) {
       const bool speeding_up = std::fabs(target) > std::fabs(ramp_velocity_) && target * ramp_velocity_ >= 0.0;
       ramp_velocity_ = rampToward(ramp_velocity_, target, speeding_up ? acc : dec, dt);
       vref = ramp_velocity_;
+      following_error_since_ = -1.0;
+    } else if (active_mode == cia402::kModeCyclicSyncVelocity) {
+      vref = radians(static_cast<double>(od_.get(0x60FF, 0)));  // the master's own profile, no ramp
+      ramp_velocity_ = motor_.velocity();
       following_error_since_ = -1.0;
     } else if (active_mode == cia402::kModeCyclicSyncPosition) {
       const double target = radians(static_cast<double>(od_.get(0x607A, 0)));
@@ -394,6 +431,38 @@ void SimDrive::advance(double now) {
   internal_limit_ = soft_limit || motor_.atStop();
   od_.set(0x6064, 0, counts(motor_.position()));
   od_.set(0x606C, 0, counts(motor_.velocity()));
+  updateStatusword();
+}
+
+void SimDrive::superviseConsumers(double now) {
+  for (int i = 0; i < kConsumers && config_.heartbeat_consumer; ++i) {
+    const auto entry = static_cast<uint32_t>(od_.get(0x1016, static_cast<uint8_t>(i + 1)));
+    const double time = (entry & 0xFFFF) * 1e-3;
+    if (time <= 0.0 || consumer_seen_[i] < 0.0 || now - consumer_seen_[i] <= time) continue;
+    consumer_seen_[i] = -1.0;  // one heartbeat event; armed again by the next heartbeat
+    abortConnection(now);
+  }
+}
+
+void SimDrive::abortConnection(double now) {
+  // CiA 301 heartbeat event: EMCY 0x8130; CiA 402 0x6007 says what an enabled drive does.
+  const auto option = static_cast<int16_t>(od_.get(0x6007, 0));
+  const bool enabled = state_ == State::kOperationEnabled;
+  if (enabled && option == 1) return raiseFault(0x8130, kErrCommunication, false, now);
+  od_.set(0x1001, 0, od_.get(0x1001, 0) | kErrCommunication | kErrGeneric);
+  Emcy e;
+  e.code = 0x8130;
+  e.error_register = static_cast<uint8_t>(od_.get(0x1001, 0));
+  send(makeEmcy(config_.node_id, e));
+  if (!enabled) return;
+  if (option == 2) {
+    state_ = State::kSwitchOnDisabled;  // torque off: the holding brake takes the joint
+    disabling_ = false;
+  } else if (option == 3) {
+    state_ = State::kQuickStopActive;
+    ramp_velocity_ = motor_.velocity();
+    disabling_ = false;
+  }
   updateStatusword();
 }
 
