@@ -193,19 +193,62 @@ TEST_F(SimBusTest, BusOffCutsANodeThenTheControllerRestarts) {
   EXPECT_EQ(f.can_id, 0x080u);
 }
 
-TEST_F(SimBusTest, RestartPolicyReopensWhenTheControllerNeverRestarts) {
+TEST_F(SimBusTest, ABusOffWithoutRestartStaysOffAndNamesTheRestartCommandUntilTheControllerRestarts) {
+  // As on a kernel without restart-ms: reopening the socket would restart nothing, so the bus
+  // is reported off until CAN_ERR_RESTARTED, and the operator is told how to restart it.
   BusOptions o;
   o.restart_timeout_ms = 80;
   auto a = client(o);
   waitClients(1);
-  bus_->busOff("all", std::chrono::seconds(30));
+  bus_->busOff("all", std::chrono::milliseconds(0));
   can_frame f;
   ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
   ASSERT_EQ(a->state(), BusState::kBusOff);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(a->read(f, 0), ReadStatus::kTimeout);  // the policy reopened the socket
+  EXPECT_EQ(a->read(f, 50), ReadStatus::kTimeout);
+  EXPECT_EQ(a->state(), BusState::kBusOff);  // still off: no reopen, no pretended restart
+  EXPECT_EQ(a->counters().reopens, 0u);
+  EXPECT_FALSE(a->write(dataFrame(0x080, {})));
+  EXPECT_NE(a->lastError().find("bus-off for more than 80 ms and the controller has not restarted: restart it on the "
+                                "simulated bus"),
+            std::string::npos) << a->lastError();
+  std::string reply;
+  ASSERT_TRUE(bus_->execute("restart all", &reply)) << reply;
+  ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  EXPECT_TRUE(f.can_id & CAN_ERR_RESTARTED);
   EXPECT_EQ(a->state(), BusState::kActive);
-  EXPECT_EQ(a->counters().reopens, 1u);
+  EXPECT_EQ(a->counters().restarts, 1u);
+}
+
+TEST_F(SimBusTest, BusErrorFloodsStayOutOfTheDefaultMaskAsOnAKernel) {
+  // The frames drivers send for bus errors (PROT | BUSERROR) and for some missing ACKs (ACK
+  // alone): the kernel delivers a frame when any of its classes is in the mask.
+  can_frame bus_error, ack;
+  ASSERT_TRUE(makeErrorFrame("protocol", &bus_error));
+  ASSERT_TRUE(makeErrorFrame("ack", &ack));
+  EXPECT_EQ(bus_error.can_id & CAN_ERR_MASK, static_cast<canid_t>(CAN_ERR_PROT | CAN_ERR_BUSERROR));
+  EXPECT_EQ(ack.can_id & CAN_ERR_MASK, static_cast<canid_t>(CAN_ERR_ACK));
+  BusOptions wants_protocol;
+  wants_protocol.error_mask = CAN_ERR_PROT;
+  auto a = client(), b = client(wants_protocol);
+  waitClients(2);
+  can_frame e, f;
+  makeErrorFrame("warning", &e);
+  bus_->injectErrorFrame("all", e);
+  ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  const std::string warning = a->lastError();
+  for (int i = 0; i < 20; ++i) {
+    bus_->injectErrorFrame("all", bus_error);
+    bus_->injectErrorFrame("all", ack);
+  }
+  EXPECT_EQ(a->read(f, 100), ReadStatus::kTimeout);
+  EXPECT_EQ(a->counters().error_frames, 1u);  // the warning only
+  EXPECT_EQ(a->lastError(), warning);         // not overwritten by the flood
+  EXPECT_EQ(a->state(), BusState::kWarning);
+  // A mask with PROT gets every bus error (its class is in the mask), not the ACK-only ones.
+  int delivered = 0;
+  while (b->read(f, 100) == ReadStatus::kErrorFrame) ++delivered;
+  EXPECT_EQ(delivered, 20);
 }
 
 TEST_F(SimBusTest, DisconnectClosesANodeWhichCanReopen) {

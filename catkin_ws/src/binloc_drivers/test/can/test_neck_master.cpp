@@ -202,6 +202,37 @@ TEST(NeckMaster, RecoversAfterABusOff) {
   EXPECT_EQ(s.drive_state, State::kOperationEnabled) << s.fault_text << " / " << s.last_emcy << " / " << s.note;
 }
 
+TEST(NeckMaster, ABusOffWithoutRestartIsReportedAsOffUntilTheControllerRestarts) {
+  Rig r(false);
+  r.network_config_.bus_options.restart_timeout_ms = 100;
+  r.makeNetwork();
+  r.addDrive();
+  ASSERT_TRUE(r.bringUp());
+  ASSERT_TRUE(r.enable());
+  r.run(0.5, [&] { r.master()->commandVelocity(0.5, r.t_); });
+  EXPECT_EQ(r.bus_->busOff("master", std::chrono::milliseconds(0)), 1);  // no restart-ms
+  auto pace = [&] {
+    r.master()->commandVelocity(0.5, r.t_);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  };
+  ASSERT_TRUE(r.runUntil(5.0, [&] { return r.master()->status().bus_off; }, pace));
+  r.run(2.0, pace);  // 200 cycles paced at 1 ms: more than 100 ms of real time
+  NeckDriveStatus s = r.master()->status();
+  EXPECT_TRUE(s.bus_off);
+  EXPECT_EQ(s.bus_state, binloc_drivers::can::BusState::kBusOff);
+  EXPECT_EQ(s.note.find("bus restarted"), std::string::npos) << s.note;
+  EXPECT_NE(s.bus_error.find("the controller has not restarted: restart it"), std::string::npos) << s.bus_error;
+  EXPECT_EQ(s.bus.reopens, 0u);
+  // Its master's heartbeat cut off, the drive stopped by itself and nothing re-enabled it.
+  EXPECT_NE(r.drive()->state(), State::kOperationEnabled);
+  EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);
+  std::string reply;
+  ASSERT_TRUE(r.bus_->execute("restart master", &reply)) << reply;
+  ASSERT_TRUE(r.runUntil(5.0, [&] { return !r.master()->status().bus_off; }, pace));
+  EXPECT_EQ(r.master()->status().note, "bus restarted after bus-off");
+  ASSERT_TRUE(r.runUntil(1.0, [&] { return r.enabled(); }, pace)) << r.master()->status().fault_text;
+}
+
 TEST(NeckMaster, ADriveThatRebootsIsReconfiguredButLeftDisabled) {
   Rig r;
   ASSERT_TRUE(r.bringUp());

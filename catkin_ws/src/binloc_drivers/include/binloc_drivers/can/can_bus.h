@@ -33,16 +33,22 @@ struct CanFilter {
   canid_t mask;
 };
 
-// Error classes delivered by default: everything but CAN_ERR_BUSERROR, which floods on a bad
-// bus (one frame per bit error) and adds nothing the counters do not already say.
-constexpr can_err_mask_t kDefaultErrorMask = CAN_ERR_MASK & ~CAN_ERR_BUSERROR;
+// Error classes delivered by default. The kernel delivers an error frame when ANY of its class
+// bits is in the mask, and drivers flag each bus error CAN_ERR_PROT | CAN_ERR_BUSERROR (some
+// ACK errors CAN_ERR_ACK alone), one frame per faulty frame: a mask without BUSERROR alone
+// still lets such floods through. So only the classes that say something the counters do not:
+// controller state changes, bus-off and its restart, transceiver and tx time-out problems.
+constexpr can_err_mask_t kDefaultErrorMask =
+    CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_TRX | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
 
 struct BusOptions {
   std::vector<CanFilter> filters;           // empty: receive every data frame
   can_err_mask_t error_mask = kDefaultErrorMask;
-  // Restart policy after bus-off: the controller restarts itself (SocketCAN restart-ms, or the
-  // simulated bus after its bus-off time) and reports CAN_ERR_RESTARTED. If no restart is seen
-  // within this time the socket is reopened (0: never; wait for the restart frame only).
+  // After bus-off only the controller's restart (CAN_ERR_RESTARTED: the kernel's restart-ms or
+  // `ip link set <iface> type can restart`; the simulated bus after its bus-off time or its
+  // `restart` command) ends it: reopening the socket restarts nothing on a kernel. If no
+  // restart comes within this time, lastError() names the command that restarts the
+  // controller (0: never say).
   int restart_timeout_ms = 2000;
   std::string trace_path;                   // candump -L log of every frame; "" = off, "-" = stderr
 };
@@ -90,13 +96,15 @@ class CanBus {
   // Whether the back end applies filters and the error mask in the kernel; if not (the
   // simulated bus) the shared code applies them in user space with identical semantics.
   virtual bool filtersInKernel() const = 0;
+  // What the operator does to restart a bus-off controller that does not restart by itself.
+  virtual std::string restartCommand() const = 0;
   void init();  // called by the factory once the derived object exists
   const BusOptions& options() const { return options_; }
 
  private:
   bool accept(const can_frame& frame) const;
   void onErrorFrame(const can_frame& frame);
-  void applyRestartPolicy();
+  void remindRestart();
   void closeSocket(const std::string& why);
 
   std::string url_;
@@ -105,6 +113,7 @@ class CanBus {
   int fd_ = -1;
   BusState state_ = BusState::kClosed;
   Clock::time_point bus_off_since_{};
+  bool restart_reminded_ = false;  // lastError() already names the restart command
   BusCounters counters_;
   std::string last_error_;
 };

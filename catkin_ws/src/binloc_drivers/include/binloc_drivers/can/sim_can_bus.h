@@ -3,7 +3,9 @@
 // is delivered to every OTHER connected node, in the order the bus received them. Faults can be
 // injected while it runs: random drop (seeded, reproducible), a fixed delay, error frames,
 // bus-off of a node for a time (error frame CAN_ERR_BUSOFF, its traffic cut both ways, then
-// CAN_ERR_RESTARTED, as a controller with restart-ms does), and disconnecting a node.
+// CAN_ERR_RESTARTED, as a controller with restart-ms does) or until an explicit restart (as a
+// kernel controller without restart-ms), and disconnecting a node. Error frames are those the
+// kernel's drivers send (a bus error is CAN_ERR_PROT | CAN_ERR_BUSERROR).
 // Nodes are addressed by the CANopen node id they transmit with (learned from their heartbeat,
 // EMCY, TPDO and SDO-response COB-IDs), "master" (nodes that sent NMT or SYNC, or never sent a
 // frame naming a node id) or "all".
@@ -51,12 +53,15 @@ class SimCanBus {
   void setDelay(std::chrono::milliseconds delay);
   // Each returns how many connected nodes matched the target.
   int injectErrorFrame(const std::string& target, const can_frame& error);
+  // Bus-off for `duration`, then CAN_ERR_RESTARTED (a controller with restart-ms); a duration
+  // of 0 keeps it off until restart(), like a kernel controller without restart-ms.
   int busOff(const std::string& target, std::chrono::milliseconds duration);
+  int restart(const std::string& target);  // `ip link set ... type can restart`
   int disconnect(const std::string& target);
 
   // Text commands, shared by the CLI (stdin) and the ROS nodelet's service:
-  //   drop RATE | delay MS | clear | error CLASS [TARGET] | busoff MS [TARGET] |
-  //   disconnect TARGET | status
+  //   drop RATE | delay MS | clear | error CLASS [TARGET] | busoff MS [TARGET] (0: until restart) |
+  //   restart [TARGET] | disconnect TARGET | status
   // CLASS: warning passive active busoff restarted ack protocol tx-timeout.
   // TARGET: all (default) | master | <CANopen node id>.
   // Returns true and a one-line result, or false and a one-line reason.

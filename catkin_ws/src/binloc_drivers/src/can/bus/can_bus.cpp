@@ -90,12 +90,13 @@ void CanBus::closeSocket(const std::string& why) {
   last_error_ = why;
 }
 
-void CanBus::applyRestartPolicy() {
-  if (state_ != BusState::kBusOff || options_.restart_timeout_ms <= 0) return;
+void CanBus::remindRestart() {
+  if (state_ != BusState::kBusOff || restart_reminded_ || options_.restart_timeout_ms <= 0) return;
   if (Clock::now() - bus_off_since_ < std::chrono::milliseconds(options_.restart_timeout_ms)) return;
-  last_error_ = "bus-off without controller restart for " +
-                std::to_string(options_.restart_timeout_ms) + " ms: reopening the socket";
-  reopen();
+  // Still off: say so, and how to restart it (the state stays bus-off until CAN_ERR_RESTARTED).
+  last_error_ = "bus-off for more than " + std::to_string(options_.restart_timeout_ms) +
+                " ms and the controller has not restarted: " + restartCommand();
+  restart_reminded_ = true;
 }
 
 bool CanBus::accept(const can_frame& frame) const {
@@ -114,6 +115,7 @@ void CanBus::onErrorFrame(const can_frame& frame) {
     if (state_ != BusState::kBusOff) {
       ++counters_.bus_off;
       bus_off_since_ = Clock::now();
+      restart_reminded_ = false;
     }
     state_ = BusState::kBusOff;
     return;
@@ -136,14 +138,14 @@ void CanBus::onErrorFrame(const can_frame& frame) {
 }
 
 bool CanBus::write(const can_frame& frame) {
-  applyRestartPolicy();
+  remindRestart();
   if (fd_ < 0) {
     ++counters_.tx_failed;
     return false;  // last_error_ says why it closed
   }
   if (state_ == BusState::kBusOff) {
     ++counters_.tx_failed;
-    last_error_ = "bus-off: not sending until the controller restarts";
+    if (!restart_reminded_) last_error_ = "bus-off: not sending until the controller restarts";
     return false;
   }
   const ssize_t n = ::send(fd_, &frame, sizeof(frame), MSG_DONTWAIT | MSG_NOSIGNAL);
@@ -163,7 +165,7 @@ bool CanBus::write(const can_frame& frame) {
 }
 
 ReadStatus CanBus::read(can_frame& frame, int timeout_ms) {
-  applyRestartPolicy();
+  remindRestart();
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {
     if (fd_ < 0) return ReadStatus::kClosed;

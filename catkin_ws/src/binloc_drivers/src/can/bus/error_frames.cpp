@@ -53,10 +53,11 @@ bool makeErrorFrame(const std::string& name, can_frame* f) {
   } else if (name == "restarted") {
     cls = CAN_ERR_RESTARTED;
   } else if (name == "ack") {
-    cls = CAN_ERR_ACK;
+    cls = CAN_ERR_ACK;  // as some drivers report a missing ACK: this class alone
   } else if (name == "protocol") {
-    cls = CAN_ERR_PROT;
+    cls = CAN_ERR_PROT | CAN_ERR_BUSERROR;  // a bus error, as the kernel's drivers report it
     f->data[2] = CAN_ERR_PROT_STUFF;
+    f->data[3] = CAN_ERR_PROT_LOC_SOF;
   } else if (name == "tx-timeout") {
     cls = CAN_ERR_TX_TIMEOUT;
   } else {

@@ -33,6 +33,10 @@ class SimBus : public CanBus {
     return fd;
   }
   bool filtersInKernel() const override { return false; }
+  std::string restartCommand() const override {
+    return "restart it on the simulated bus at " + path_ + ": `restart master` (binloc_can_bus's stdin, or "
+           "SimCanBusNodelet's ~command and ~inject)";
+  }
 
  private:
   std::string path_;

@@ -303,7 +303,18 @@ int SimCanBus::busOff(const std::string& target, std::chrono::milliseconds durat
       sendTo(c, f);
     }
     c.bus_off = true;
-    c.bus_off_until = Clock::now() + duration;
+    // 0: a controller without restart-ms, off until restart() (ip link set ... restart).
+    c.bus_off_until = duration.count() > 0 ? Clock::now() + duration : Clock::time_point::max();
+  });
+}
+
+int SimCanBus::restart(const std::string& target) {
+  return forTargets(target, [&](Client& c) {
+    if (!c.bus_off) return;
+    c.bus_off = false;
+    can_frame f;
+    makeErrorFrame("restarted", &f);
+    sendTo(c, f);
   });
 }
 
@@ -369,9 +380,12 @@ bool SimCanBus::execute(const std::string& command, std::string* reply) {
     }
     *reply = "error frame '" + a + "' to " + std::to_string(injectErrorFrame(target, f)) + " node(s)";
   } else if (verb == "busoff") {
-    if (!number(a, &v) || v <= 0.0) return fail("busoff MS [TARGET]: MS > 0");
+    if (!number(a, &v) || v < 0.0) return fail("busoff MS [TARGET]: MS >= 0 (0: until `restart`)");
     const int n = busOff(target, std::chrono::milliseconds(static_cast<int>(v)));
-    *reply = "bus-off for " + a + " ms on " + std::to_string(n) + " node(s)";
+    *reply = (v > 0.0 ? "bus-off for " + a + " ms" : std::string("bus-off until restart")) + " on " +
+             std::to_string(n) + " node(s)";
+  } else if (verb == "restart") {
+    *reply = "restart to " + std::to_string(restart(a.empty() ? "all" : a)) + " node(s)";
   } else if (verb == "disconnect") {
     if (a.empty()) return fail("disconnect TARGET");
     *reply = "disconnected " + std::to_string(disconnect(a)) + " node(s)";
@@ -382,7 +396,7 @@ bool SimCanBus::execute(const std::string& command, std::string* reply) {
       << " dropped " << s.dropped << " cut_by_bus_off " << s.cut_by_bus_off << " overruns " << s.overruns;
     *reply = o.str();
   } else {
-    return fail("unknown command '" + verb + "': drop delay clear error busoff disconnect status");
+    return fail("unknown command '" + verb + "': drop delay clear error busoff restart disconnect status");
   }
   return true;
 }

@@ -1,7 +1,6 @@
 // socketcan:<iface> back end: AF_CAN / CAN_RAW with kernel filters and CAN_RAW_ERR_FILTER.
-// Bus-off recovery relies on the kernel's automatic restart (ip link set <iface> type can
-// restart-ms 100), which reports CAN_ERR_RESTARTED; CanBus's restart policy reopens the socket
-// if it never comes.
+// Bus-off ends only when the kernel restarts the controller (restart-ms, or `ip link set <iface>
+// type can restart`) and reports CAN_ERR_RESTARTED; a new socket would not restart it.
 #include <linux/can/raw.h>
 #include <net/if.h>
 #include <sys/socket.h>
@@ -57,6 +56,10 @@ class SocketCanBus : public CanBus {
     return fd;
   }
   bool filtersInKernel() const override { return true; }
+  std::string restartCommand() const override {
+    return "restart it with `ip link set " + iface_ + " type can restart`, or let the kernel do it: `ip link set " +
+           iface_ + " type can restart-ms 100`";
+  }
 
  private:
   std::string iface_;
