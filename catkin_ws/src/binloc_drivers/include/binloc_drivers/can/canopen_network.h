@@ -31,6 +31,9 @@ struct CanopenNetworkConfig {
   // "" if usable, else one line naming the first bad parameter (as CanNeckNodelet's parameter
   // of that name) and the remedy.
   std::string validate() const;
+  // "" if `drive` may join this network, else why not (its node id is the master's, or its
+  // master_heartbeat_timeout_ms does not exceed master_heartbeat_ms).
+  std::string validateDrive(const NeckDriveConfig& drive) const;
 };
 
 class CanopenNetwork {

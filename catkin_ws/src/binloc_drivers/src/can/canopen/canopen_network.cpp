@@ -32,6 +32,19 @@ std::string CanopenNetworkConfig::validate() const {
   return "";
 }
 
+std::string CanopenNetworkConfig::validateDrive(const NeckDriveConfig& drive) const {
+  if (drive.node_id == master_node_id) {
+    return "node_id " + std::to_string(drive.node_id) +
+           " is the master's own (master_node_id): give the drive or the master another";
+  }
+  if (drive.master_heartbeat_timeout_ms <= master_heartbeat_ms) {
+    return "master_heartbeat_timeout_ms (" + std::to_string(drive.master_heartbeat_timeout_ms) +
+           ") must exceed master_heartbeat_ms (" + std::to_string(master_heartbeat_ms) +
+           "): the drive would time out between two of the master's heartbeats";
+  }
+  return "";
+}
+
 CanopenNetwork::CanopenNetwork(const CanopenNetworkConfig& config) : config_(config) {}
 
 CanopenNetwork::~CanopenNetwork() = default;
@@ -41,15 +54,8 @@ NeckDriveMaster& CanopenNetwork::addDrive(const NeckDriveConfig& drive) {
   if (drive.node_id < 1 || drive.node_id > 127) {
     throw std::invalid_argument("node_id must be 1..127, got " + std::to_string(drive.node_id));
   }
-  if (drive.node_id == config_.master_node_id) {
-    throw std::invalid_argument("node_id " + std::to_string(drive.node_id) +
-                                " is the master's own (master_node_id): give the drive or the master another");
-  }
-  if (drive.master_heartbeat_timeout_ms <= config_.master_heartbeat_ms) {
-    throw std::invalid_argument("master_heartbeat_timeout_ms (" + std::to_string(drive.master_heartbeat_timeout_ms) +
-                                ") must exceed master_heartbeat_ms (" + std::to_string(config_.master_heartbeat_ms) +
-                                "): the drive would time out between two heartbeats");
-  }
+  const std::string why = config_.validateDrive(drive);
+  if (!why.empty()) throw std::invalid_argument(why);
   if (by_node_[drive.node_id]) {
     throw std::invalid_argument("node_id " + std::to_string(drive.node_id) +
                                 " is already on this bus: give every drive its own node id");

@@ -13,15 +13,21 @@
 //             every drive got there, or with the reason it did not within `service_timeout`)
 // Parameters (private; can_neck_params.h): the bus: bus_url (sim:/tmp/binloc_can.sock |
 //   socketcan:can0), sync_period (0.01 s), retry_period (1.0 s), trace ("" | candump log path
-//   | "-"), error_mask (CAN_ERR_* classes delivered, default all but CAN_ERR_BUSERROR),
-//   restart_timeout_ms (2000: bus-off without restart -> reopen); the joints: ~joints, a list
+//   | "-"), error_mask (CAN_ERR_* classes delivered, default: controller, bus-off, restarted,
+//   transceiver, tx time-out), restart_timeout_ms (2000: bus-off without restart -> the bus
+//   error names the restart command), master_node_id (127) and master_heartbeat_ms (50): the
+//   master's own heartbeat; the joints: ~joints, a list
 //   of {name, node_id, drive parameters, parent_frame, child_frame, axis}; without it one joint
 //   `joint_name` (neck_joint) at node_id (1). Drive parameters, at the top level for every
 //   joint or per joint: heartbeat_period_ms (100), sdo_timeout (0.05 s), sdo_retries (3),
 //   boot_timeout (1.0 s), retry_period, counts_per_revolution (409600), position_offset (0 rad),
 //   home_at_start (false), home_position (0 rad), position_min/max (-2.6/2.6 rad), velocity_max
 //   (2.0 rad/s), acceleration_max (8.0 rad/s^2), following_error_window (0.1 rad),
-//   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command).
+//   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command),
+//   master_heartbeat_timeout_ms (150: the drive's consumer time, 0x1016), connection_loss_reaction
+//   (3: quick stop; 1 fault, 2 disable voltage; 0x6007).
+// Unloading the nodelet (or a clean shutdown of its manager) disables every drive and sends
+// it NMT pre-operational; a killed manager is detected by the drives' heartbeat consumers.
 //   realtime_priority (0 = normal scheduling; >0 = SCHED_FIFO, warns and continues if refused),
 //   service_timeout (3 s), parent_frame, child_frame (the first joint's tf).
 // The network runs on its own thread, woken at absolute SYNC deadlines (clock_nanosleep); ROS
@@ -71,6 +77,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
   ~CanNeckNodelet() override {
     running_ = false;
     if (thread_.joinable()) thread_.join();
+    if (network_) network_->shutdown();  // after the SYNC loop: disable and pre-operational
   }
 
  private:
@@ -232,6 +239,8 @@ class CanNeckNodelet : public nodelet::Nodelet {
     const bool enabled = s.drive_state == cia402::State::kOperationEnabled;
     if (s.fault) {
       d.summary(DiagnosticStatus::ERROR, s.fault_text.empty() ? cia402::stateName(s.drive_state) : s.fault_text);
+    } else if (s.phase == MasterPhase::kRunning && !s.detects_master_loss) {
+      d.summary(DiagnosticStatus::WARN, s.master_loss);
     } else if (s.phase != MasterPhase::kRunning) {
       d.summary(DiagnosticStatus::WARN, std::string("bring-up: ") + canopen::phaseName(s.phase));
     } else if (!enabled) {
@@ -268,6 +277,9 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("EMCY count", s.emcy_count);
     d.add("last EMCY", s.last_emcy);
     d.add("device name", s.device_name);
+    d.add("operation modes", s.modes);
+    d.add("master loss", s.master_loss);
+    d.add("position units", s.units);
     d.add("last event", s.note);
   }
 

@@ -37,6 +37,8 @@ const IntParam kInts[] = {
     {"node_id", [](NeckDriveConfig& c) -> int& { return c.node_id; }},
     {"heartbeat_period_ms", [](NeckDriveConfig& c) -> int& { return c.heartbeat_period_ms; }},
     {"sdo_retries", [](NeckDriveConfig& c) -> int& { return c.sdo.max_retries; }},
+    {"master_heartbeat_timeout_ms", [](NeckDriveConfig& c) -> int& { return c.master_heartbeat_timeout_ms; }},
+    {"connection_loss_reaction", [](NeckDriveConfig& c) -> int& { return c.connection_loss_reaction; }},
 };
 // A joint's entry may also hold these (the rest of the known names are the tables').
 const char* const kJointOnly[] = {"name", "parent_frame", "child_frame", "axis", "home_at_start", "mode"};
@@ -144,6 +146,8 @@ std::string parseCanNeckParams(const XmlRpcValue& params, CanNeckParams* out) {
       !top.get("retry_period", &n.reconnect_period_s, &why) || !top.get("trace", &n.bus_options.trace_path, &why) ||
       !top.get("error_mask", &error_mask, &why) ||
       !top.get("restart_timeout_ms", &n.bus_options.restart_timeout_ms, &why) ||
+      !top.get("master_node_id", &n.master_node_id, &why) ||
+      !top.get("master_heartbeat_ms", &n.master_heartbeat_ms, &why) ||
       !top.get("realtime_priority", &p.realtime_priority, &why) ||
       !top.get("service_timeout", &p.service_timeout, &why) || !top.get("joint_name", &joint_name, &why) ||
       !top.get("parent_frame", &parent, &why) || !top.get("child_frame", &child, &why) ||
@@ -192,6 +196,7 @@ std::string parseCanNeckParams(const XmlRpcValue& params, CanNeckParams* out) {
     const CanNeckJoint& j = p.joints[i];
     const std::string label = jointLabel(i, j.name);
     why = j.drive.validate();
+    if (why.empty()) why = n.validateDrive(j.drive);
     if (!why.empty()) return p.joints.size() == 1 && !top.has("joints") ? why : label + ": " + why;
     for (size_t k = 0; k < i; ++k) {
       if (p.joints[k].name == j.name) return label + ": name used twice: give every joint its own name";

@@ -11,7 +11,9 @@
 //   neck_joint, else joint_<node id>), initial_position (0 rad, every drive),
 //   counts_per_revolution (409600), stop_min / stop_max (-3 / 3 rad, mechanical end stops),
 //   truth_topic, truth_rate (100 Hz), realtime_priority (0; > 0: SCHED_FIFO for the drives'
-//   thread, so that a loaded machine does not delay their heartbeats and PDOs).
+//   thread, so that a loaded machine does not delay their heartbeats and PDOs),
+//   sync_timeout_cycles (0: none, as CiA 402; > 0: a private SYNC watchdog, fault after this
+//   many 0x1006 cycles without SYNC).
 #include <binloc_drivers/can/sim_drive.h>
 #include <nodelet/nodelet.h>
 #include <poll.h>
@@ -55,6 +57,7 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
     pnh.param("counts_per_revolution", c.counts_per_revolution, c.counts_per_revolution);
     pnh.param("stop_min", c.motor.stop_min, c.motor.stop_min);
     pnh.param("stop_max", c.motor.stop_max, c.motor.stop_max);
+    pnh.param("sync_timeout_cycles", c.sync_timeout_cycles, c.sync_timeout_cycles);
     pnh.param<std::string>("truth_topic", topic, "/sim/neck_truth");
     pnh.param("truth_rate", rate, rate);
     pnh.param<std::string>("joint_name", joint_name, "neck_joint");
