@@ -72,6 +72,32 @@ TEST(MasterLoss, ADriveWithoutAHeartbeatConsumerRunsAndTheDiagnosticsSayItCannot
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.5, 0.02);
 }
 
+TEST(MasterLoss, ADriveWithoutAConsumerButWithNodeGuardingIsGuardedAndStopsWhenTheMasterStops) {
+  Rig r;
+  r.drive_configs_[0].heartbeat_consumer = false;
+  r.drive_configs_[0].node_guarding = true;
+  r.addDrive();
+  ASSERT_TRUE(r.bringUp()) << r.master()->status().fault_text;
+  const ObjectDictionary& od = r.drive()->objects();
+  EXPECT_EQ(od.get(0x100C, 0), 100);  // guard time = the drive's heartbeat period
+  EXPECT_EQ(od.get(0x100D, 0), 2);    // 2 x 100 ms covers the 150 ms master time-out
+  const NeckDriveStatus s = r.master()->status();
+  EXPECT_TRUE(s.detects_master_loss);
+  EXPECT_EQ(s.master_loss,
+            "drive has no heartbeat consumer (0x1016): node guarding every 100 ms, life time factor 2; reaction quick "
+            "stop (3)");
+  ASSERT_TRUE(r.enable());
+  r.run(0.8, [&] { r.master()->commandVelocity(0.5, r.t_); });
+  EXPECT_TRUE(r.enabled());  // guarded all along: the answers keep the master's supervision happy too
+  const double died = r.t_;
+  r.runDrivesOnly(1.0, [&] { return r.drive()->state() != State::kOperationEnabled; });
+  // The last guard request went out at most one guard time before: life time 200 ms.
+  EXPECT_LE(r.t_ - died, 0.200 + 0.002);
+  EXPECT_GE(r.t_ - died, 0.200 - 0.100 - 0.002);
+  r.runDrivesOnly(0.5);
+  EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);
+}
+
 TEST(MasterLoss, ACleanShutdownDisablesTheDriveAndSetsItPreOperationalOnTheBus) {
   Rig r;
   r.addDrive();

@@ -44,6 +44,9 @@ struct SimDriveConfig {
                              (1u << (cia402::kModeCyclicSyncPosition - 1)) |
                              (1u << (cia402::kModeCyclicSyncVelocity - 1));
   bool heartbeat_consumer = true;  // offers 0x1016 and 0x6007 (false: a drive without them)
+  // Offers node guarding (0x100C guard time, 0x100D life time factor): answers the master's
+  // guard requests (RTR) and, once guarded, applies 0x6007 when none comes for their product.
+  bool node_guarding = false;
   // A private SYNC watchdog some drives have (EMCY 0x8100, fault after this many 0x1006
   // cycles without SYNC while enabled); 0 = none, as CiA 402 requires none.
   double sync_timeout_cycles = 0.0;
@@ -111,6 +114,8 @@ class SimDrive {
   unsigned sync_count_ = 0;
   static constexpr int kConsumers = 2;  // 0x1016:1-2
   double consumer_seen_[kConsumers] = {-1.0, -1.0};  // last heartbeat of each entry's node; -1: not armed
+  double last_guard_ = -1.0;  // last guard request; -1: life guarding not armed
+  bool guard_toggle_ = false;
 };
 
 }  // namespace canopen

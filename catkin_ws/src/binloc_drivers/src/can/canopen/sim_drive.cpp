@@ -43,6 +43,10 @@ void SimDrive::buildObjectDictionary() {
     for (uint8_t s = 1; s <= kConsumers; ++s) od_.add(0x1016, s, 4, rw, false, 0);
   }
   od_.add(0x1017, 0, 2, rw, false, 0);           // heartbeat producer time, ms
+  if (config_.node_guarding) {
+    od_.add(0x100C, 0, 2, rw, false, 0);  // guard time, ms
+    od_.add(0x100D, 0, 1, rw, false, 0);  // life time factor
+  }
   od_.add(0x1018, 0, 1, co, false, 4);
   od_.add(0x1018, 1, 4, co, false, 0);           // vendor id: not registered
   od_.add(0x1018, 2, 4, co, false, 0x0402);
@@ -66,7 +70,9 @@ void SimDrive::buildObjectDictionary() {
   }
   od_.addString(0x2000, 0, rw, "");              // free label (exercises segmented download)
   od_.add(0x603F, 0, 2, ro, true, 0);
-  if (config_.heartbeat_consumer) od_.add(0x6007, 0, 2, rw, false, 1, true);  // abort connection: fault
+  if (config_.heartbeat_consumer || config_.node_guarding) {
+    od_.add(0x6007, 0, 2, rw, false, 1, true);  // abort connection: fault
+  }
   od_.add(0x6040, 0, 2, rw, true, 0);
   od_.add(0x6041, 0, 2, ro, true, cia402::statusBits(State::kSwitchOnDisabled));
   od_.add(0x605A, 0, 2, rw, false, 2, true);     // quick stop: ramp, then switch on disabled
@@ -156,6 +162,8 @@ void SimDrive::bootUp(double now) {
   last_sync_ = -1.0;
   pending_rpdo_[0] = pending_rpdo_[1] = false;
   for (double& seen : consumer_seen_) seen = -1.0;
+  last_guard_ = -1.0;
+  guard_toggle_ = false;
 }
 
 void SimDrive::step(double now) {
@@ -196,6 +204,15 @@ void SimDrive::onFrame(const can_frame& f, double now) {
   NmtCommand cmd;
   uint8_t node;
   NmtState hb_state;
+  if (config_.node_guarding && f.can_id == ((kCobHeartbeat + config_.node_id) | CAN_RTR_FLAG)) {
+    // Node guarding: answer with the toggle bit and the NMT state; the request arms life guarding.
+    can_frame answer = makeHeartbeat(config_.node_id, nmt_);
+    if (guard_toggle_) answer.data[0] |= 0x80;
+    guard_toggle_ = !guard_toggle_;
+    send(answer);
+    last_guard_ = now;
+    return;
+  }
   if (parseHeartbeat(f, &node, &hb_state)) {
     // Consumer entries are armed by the first heartbeat of their node (CiA 301).
     for (int i = 0; i < kConsumers && config_.heartbeat_consumer; ++i) {
@@ -442,10 +459,18 @@ void SimDrive::superviseConsumers(double now) {
     consumer_seen_[i] = -1.0;  // one heartbeat event; armed again by the next heartbeat
     abortConnection(now);
   }
+  if (config_.node_guarding && last_guard_ >= 0.0) {
+    const double life = od_.get(0x100C, 0) * 1e-3 * static_cast<double>(od_.get(0x100D, 0));
+    if (life > 0.0 && now - last_guard_ > life) {
+      last_guard_ = -1.0;  // one life guarding event; armed again by the next request
+      abortConnection(now);
+    }
+  }
 }
 
 void SimDrive::abortConnection(double now) {
-  // CiA 301 heartbeat event: EMCY 0x8130; CiA 402 0x6007 says what an enabled drive does.
+  // CiA 301 heartbeat or life guarding event: EMCY 0x8130; CiA 402 0x6007 says what an enabled
+  // drive does.
   const auto option = static_cast<int16_t>(od_.get(0x6007, 0));
   const bool enabled = state_ == State::kOperationEnabled;
   if (enabled && option == 1) return raiseFault(0x8130, kErrCommunication, false, now);
