@@ -4,7 +4,8 @@
 //   command ("": the fault-injection command ~inject executes).
 // Service ~inject (std_srvs/Trigger): executes the text in ~command, the same grammar as the
 //   binloc_can_bus CLI's stdin: drop RATE | delay MS | clear | error CLASS [TARGET] |
-//   busoff MS [TARGET] | disconnect TARGET | status   (TARGET: all | master | node id).
+//   busoff MS [TARGET] (0: until restart) | restart [TARGET] | disconnect TARGET | status
+//   (TARGET: all | master | node id).
 //   e.g. rosparam set /can_bus/command "busoff 300 master"; rosservice call /can_bus/inject
 #include <binloc_drivers/can/can_bus.h>
 #include <binloc_drivers/can/sim_can_bus.h>

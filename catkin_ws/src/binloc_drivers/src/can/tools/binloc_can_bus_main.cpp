@@ -1,7 +1,8 @@
 // binloc_can_bus: the simulated CAN bus server (design.md section 6).
 //   binloc_can_bus [--socket PATH] [--drop RATE] [--delay-ms MS] [--seed N]
 // Faults at run time: one command per line on stdin (same grammar as the nodelet's ~inject):
-//   drop RATE | delay MS | clear | error CLASS [TARGET] | busoff MS [TARGET] | disconnect TARGET | status
+//   drop RATE | delay MS | clear | error CLASS [TARGET] | busoff MS [TARGET] (0: until restart) |
+//   restart [TARGET] | disconnect TARGET | status
 #include <binloc_drivers/can/can_bus.h>
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <unistd.h>
