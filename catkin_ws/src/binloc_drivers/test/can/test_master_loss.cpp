@@ -109,14 +109,13 @@ TEST(MasterLoss, ACleanShutdownDisablesTheDriveAndSetsItPreOperationalOnTheBus) 
   while (sniffer->read(f, 0) != ReadStatus::kTimeout) {
   }
   r.network_->shutdown();
-  r.settle();
-  r.runDrivesOnly(0.05);
   // On the bus, in this order: RPDO1 with disable voltage, the SYNC that applies it, NMT
-  // enter pre-operational for node 5.
+  // enter pre-operational for node 5 (read until the NMT command, which comes last).
   std::vector<can_frame> seen;
-  while (sniffer->read(f, 0) == ReadStatus::kFrame) {
+  while ((seen.empty() || seen.back().can_id != 0x000) && sniffer->read(f, 1000) == ReadStatus::kFrame) {
     if (f.can_id == 0x205 || f.can_id == 0x080 || f.can_id == 0x000) seen.push_back(f);
   }
+  r.runDrivesOnly(0.05);
   ASSERT_EQ(seen.size(), 3u);
   EXPECT_EQ(seen[0].can_id, 0x205u);
   EXPECT_EQ(getLe(seen[0].data, 2), cia402::kCmdDisableVoltage);
