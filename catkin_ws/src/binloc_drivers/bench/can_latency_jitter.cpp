@@ -12,7 +12,7 @@
 // With --rt P every thread runs SCHED_FIFO (master P, drive P-1, bus server and sniffer P-2,
 // which they inherit from the main thread).
 #include <binloc_drivers/can/canopen_frames.h>
-#include <binloc_drivers/can/neck_drive_master.h>
+#include <binloc_drivers/can/canopen_network.h>
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <binloc_drivers/can/sim_drive.h>
 #include <unistd.h>
@@ -73,9 +73,10 @@ int main(int argc, char** argv) {
   bus.start();
   canopen::SimDriveConfig dc;
   dc.bus_url = "sim:" + path;
+  canopen::CanopenNetworkConfig nc;
+  nc.bus_url = dc.bus_url;
+  nc.sync_period_s = sync_ms * 1e-3;
   canopen::NeckDriveConfig mc;
-  mc.bus_url = dc.bus_url;
-  mc.sync_period_s = sync_ms * 1e-3;
   mc.limits.velocity_max = 100.0;  // let every command through unclamped (the value identifies it)
   mc.limits.acceleration_max = 1e9;
   mc.limits.position_min = -1e6;
@@ -89,12 +90,13 @@ int main(int argc, char** argv) {
   binloc::rt::PeriodicExecutive drive_loop(1000000);
   drive_loop.addTask("drive", 1, [&drive](std::int64_t) { drive.step(now()); });
   drive_loop.start(fifo(rt > 0 ? rt - 1 : 0), warnIfRefused);
-  canopen::NeckDriveMaster master(mc);
+  canopen::CanopenNetwork network(nc);
+  canopen::NeckDriveMaster& master = network.addDrive(mc);
   std::vector<double> late;  // written by the SYNC thread only, read after it is stopped
-  late.reserve(static_cast<size_t>(seconds / mc.sync_period_s) + 1000);
+  late.reserve(static_cast<size_t>(seconds / nc.sync_period_s) + 1000);
   std::atomic<bool> measuring{false};
-  binloc::rt::PeriodicExecutive sync_loop(std::llround(mc.sync_period_s * 1e9));
-  sync_loop.addTask("SYNC", 1, [&master](std::int64_t) { master.step(now()); });
+  binloc::rt::PeriodicExecutive sync_loop(std::llround(nc.sync_period_s * 1e9));
+  sync_loop.addTask("SYNC", 1, [&network](std::int64_t) { network.step(now()); });
   sync_loop.setCycleHook([&](std::int64_t) {
     if (measuring && late.size() < late.capacity()) late.push_back(sync_loop.stats()[0].jitter_last_ns * 1e-9);
   });
@@ -142,7 +144,7 @@ int main(int argc, char** argv) {
     if (sniffer->read(f, 10) != can::ReadStatus::kFrame) continue;
     const double t = now();
     if (f.can_id == canopen::kCobSync) {
-      if (last_sync >= 0.0) jitter.push_back(std::fabs(t - last_sync - mc.sync_period_s));
+      if (last_sync >= 0.0) jitter.push_back(std::fabs(t - last_sync - nc.sync_period_s));
       last_sync = t;
     } else if (f.can_id == canopen::kCobRpdo2 + mc.node_id) {
       const long v = static_cast<long>(canopen::getLeSigned(f.data + 4, 4));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "binloc/component/track_port.h"
+#include "binloc/control/itd_fit.h"
 
 namespace binloc {
 namespace component {
@@ -12,11 +13,10 @@ namespace component {
 MathsPipeline::MathsPipeline(const MathsConfig& config)
     : config_(config),
       hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
-      estimator_(std::make_unique<AzimuthEstimator>(hrtf_, config.sample_rate, config.likelihood)),
-      filter_(config.filter),
-      controller_(config.control),
-      azimuth_(hrtf_.size()),
-      log_likelihood_(hrtf_.size()) {
+      chain_(hrtf_, config.likelihood, config.filter),
+      filter_(chain_.filter()),
+      controller_(config.control, ItdModel(fitItdModel(hrtf_, config.likelihood.band_low_hz,
+                                                        config.likelihood.band_high_hz).params)) {
   if (hrtf_.size() > kMaxAzimuths) {
     throw std::invalid_argument("azimuth grid of " + std::to_string(hrtf_.size()) + " points exceeds the port's " +
                                 std::to_string(kMaxAzimuths) + "; use a coarser grid_step_deg");
@@ -37,7 +37,7 @@ std::vector<std::string> MathsPipeline::strategies() const {
 }
 
 void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
-  const WindowResult& r = estimator_->process(interleaved, estimator_->windowFrames());
+  const WindowResult& r = chain_.analyse(interleaved);
   out.count = r.azimuth.size();
   std::copy(r.azimuth.begin(), r.azimuth.end(), out.azimuth.begin());
   std::copy(r.log_likelihood.begin(), r.log_likelihood.end(), out.log_likelihood.begin());
@@ -52,14 +52,8 @@ void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
   out.noise_variance = r.noise_variance;
 }
 
-void MathsPipeline::filter(const Pose2& head_motion, double dt, const LikelihoodPort& likelihood, PosteriorPort& out) {
-  if (dt > 0.0) filter_.predict(head_motion, dt);
-  if (likelihood.active) {
-    std::copy_n(likelihood.azimuth.begin(), likelihood.count, azimuth_.begin());
-    std::copy_n(likelihood.log_likelihood.begin(), likelihood.count, log_likelihood_.begin());
-    approximateLikelihood(azimuth_, log_likelihood_, config_.filter.likelihood, mixture_);
-    filter_.update(mixture_);
-  }
+void MathsPipeline::filter(double t, const Pose2& head_in_odom, PosteriorPort& out) {
+  chain_.assimilate(t, head_in_odom);
 
   out.filter_health = filter_.health();
   out.track_count = 1;  // the filter's one source, until several are tracked (issue 16)
@@ -67,12 +61,12 @@ void MathsPipeline::filter(const Pose2& head_motion, double dt, const Likelihood
   writeTrack(filter_, config_.front_back_resolved_weight, order_, out.tracks[0]);
 }
 
-void MathsPipeline::control(double neck_angle, CommandPort& out) {
-  const MotionCommand cmd = controller_.step(filter_.hypotheses(), neck_angle);
+void MathsPipeline::control(const JointArray& joints, CommandPort& out) {
+  const MotionCommand cmd = controller_.step(filter_.hypotheses(), joints);
   out.base_vx = cmd.base_vx;
   out.base_vy = cmd.base_vy;
   out.base_wz = cmd.base_wz;
-  out.neck_velocity = cmd.neck_velocity;
+  out.joints = cmd.joints;
 }
 
 }  // namespace component
