@@ -1,6 +1,7 @@
 #!/bin/bash
-# Builds and runs every test (gtest, rostest, Python) in a private network namespace, then
-# gives the verdict with catkin_test_results (non-zero on any failure).
+# Builds and runs every test (gtest, rostest, Python) in a private network namespace, the fuzz
+# smoke and the build without ROS (noros.sh), then gives the verdict with catkin_test_results
+# (non-zero on any failure).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 "$here/build.sh"
@@ -14,6 +15,10 @@ cd "$BINLOC_BUILD"
 # A short smoke of every fuzz harness, with every kept crash input (fuzz/regressions/).
 fuzz_status=0
 "$here/fuzz.sh" --smoke || fuzz_status=$?
+# The ROS-free core with plain CMake in build/noros, as on a machine without ROS.
+noros_status=0
+"$here/noros.sh" || noros_status=$?
 echo
 catkin_test_results --verbose "$BINLOC_BUILD/test_results" | tail -n 40
 [ "$fuzz_status" = 0 ] || { echo "fuzz smoke failed (exit $fuzz_status): see build/fuzz/*.log"; exit 1; }
+[ "$noros_status" = 0 ] || { echo "the build without ROS failed (exit $noros_status): see build/noros/*.log"; exit 1; }

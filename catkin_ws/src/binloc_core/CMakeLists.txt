@@ -8,11 +8,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# One description, two builds. Under catkin (BINLOC_ROS, the default when catkin is found): all
+# of it. With plain CMake (-DBINLOC_ROS=OFF, or no catkin installed): the ROS-free modules, the
+# CLIs (binloc_replay without --bag) and their gtests, run by ctest (README "Without ROS").
+option(BINLOC_ROS "the ROS shell (ros/), its rostests and binloc_replay --bag; needs catkin" ON)
+if(BINLOC_ROS)
+  find_package(catkin QUIET)
+  if(NOT catkin_FOUND)
+    message(STATUS "catkin not found: building the ROS-free core only (BINLOC_ROS=OFF)")
+    set(BINLOC_ROS OFF)
+  endif()
+endif()
+
 # ROS packages are used only by the ROS shell in ros/ (nodelet) and by the bag-reading tools;
 # the library modules in src/ include none of them.
 set(BINLOC_ROS_DEPS roscpp nodelet binloc_msgs std_msgs geometry_msgs sensor_msgs visualization_msgs
   diagnostic_msgs diagnostic_updater actionlib tf2 tf2_ros rosbag)
-find_package(catkin REQUIRED COMPONENTS ${BINLOC_ROS_DEPS})
+if(BINLOC_ROS)
+  find_package(catkin REQUIRED COMPONENTS ${BINLOC_ROS_DEPS})
+endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 
 # The ROS-free library is one small library per module (src/<module>/ builds binloc_<module>),
@@ -21,14 +35,22 @@ set(BINLOC_MODULES common io hrtf likelihood render filter control replay sim co
 # Exported to other packages: every module's library.
 list(TRANSFORM BINLOC_MODULES PREPEND binloc_ OUTPUT_VARIABLE BINLOC_CORE_LIBRARIES)
 
-catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES ${BINLOC_CORE_LIBRARIES}
-  CATKIN_DEPENDS ${BINLOC_ROS_DEPS})
+if(BINLOC_ROS)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES ${BINLOC_CORE_LIBRARIES}
+    CATKIN_DEPENDS ${BINLOC_ROS_DEPS})
+else()
+  include(cmake/without_catkin.cmake)
+endif()
 
 include_directories(include)
 
 foreach(module ${BINLOC_MODULES})
   add_subdirectory(src/${module})
 endforeach()
-add_subdirectory(ros)
+if(BINLOC_ROS)
+  add_subdirectory(ros)
+elseif(CATKIN_ENABLE_TESTING)
+  add_subdirectory(test/no_ros)
+endif()

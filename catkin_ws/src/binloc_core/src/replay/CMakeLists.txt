@@ -5,11 +5,18 @@ target_link_libraries(binloc_replay PUBLIC binloc_filter binloc_likelihood binlo
   binloc_control PRIVATE binloc_io)
 
 # The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).
-add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
-  ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording.cpp)
-target_include_directories(binloc_replay_cli PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(binloc_replay_cli binloc_replay binloc_io ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
-add_dependencies(binloc_replay_cli ${catkin_EXPORTED_TARGETS})
+# Without ROS it is built with bag_recording_without_ros.cpp, whose --bag names the ROS build.
+if(BINLOC_ROS)
+  add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
+    ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording.cpp)
+  target_include_directories(binloc_replay_cli PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(binloc_replay_cli ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
+  add_dependencies(binloc_replay_cli ${catkin_EXPORTED_TARGETS})
+else()
+  add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
+    ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording_without_ros.cpp)
+endif()
+target_link_libraries(binloc_replay_cli binloc_replay binloc_io)
 set_target_properties(binloc_replay_cli PROPERTIES OUTPUT_NAME binloc_replay
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 install(TARGETS binloc_replay_cli RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -20,7 +27,8 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_SOURCE_DIR}/test/replay/test_offline_pipeline.cpp
     ${PROJECT_SOURCE_DIR}/test/replay/test_replay_cli.cpp)
   target_link_libraries(test_replay binloc_replay binloc_render binloc_io gtest_main)
-  target_compile_definitions(test_replay PRIVATE BINLOC_REPLAY_EXE="$<TARGET_FILE:binloc_replay_cli>")
+  target_compile_definitions(test_replay PRIVATE BINLOC_REPLAY_EXE="$<TARGET_FILE:binloc_replay_cli>"
+    BINLOC_REPLAY_READS_BAGS=$<BOOL:${BINLOC_ROS}>)
   add_dependencies(test_replay binloc_replay_cli)
 endif()
 

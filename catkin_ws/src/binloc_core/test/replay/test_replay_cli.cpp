@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <fstream>
@@ -199,4 +200,19 @@ TEST(ReplayCli, RefusesBadArguments) {
     EXPECT_NE(r.status, 0) << args;
     EXPECT_TRUE(oneLine(r.err)) << args << ": " << r.err;
   }
+}
+
+// Built without ROS (plain CMake) it has no bag reader: --bag is refused on one line naming the
+// ROS build and the WAV route; the ROS build reads the file as a bag (a WAV here: not a bag).
+TEST(ReplayCli, BagNamesTheRosBuildOnlyWhenBuiltWithoutRos) {
+  const std::string out = kDir + "replay_bag_est.csv";
+  std::remove(out.c_str());
+  const Result r = replay("--bag " + files().wav + " --out " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_TRUE(oneLine(r.err)) << r.err;
+  EXPECT_NE(r.err.find(files().wav), std::string::npos) << r.err;
+  const bool names_ros_build = r.err.find("--bag needs the ROS build") != std::string::npos &&
+                               r.err.find("--wav IN.wav --trajectory TRAJ.csv") != std::string::npos;
+  EXPECT_EQ(names_ros_build, !BINLOC_REPLAY_READS_BAGS) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good()) << out << " written";
 }
