@@ -2,7 +2,7 @@
 # The ROS-free core built and tested with plain CMake, as on a machine without ROS (README
 # "Without ROS"): binloc_core's modules, CLIs and gtests in build/noros (BINLOC_NOROS_BUILD),
 # run by ctest with the check that nothing of it read a ROS header or links a ROS library.
-# Part of make test: the JUnit results land in the catkin test results; non-zero on any failure.
+# Part of make test (its verdict is ctest's, not catkin_test_results'): non-zero on any failure.
 set -euo pipefail
 . "$(dirname "$0")/env.sh"
 build="${BINLOC_NOROS_BUILD:-$BINLOC_ROOT/build/noros}"
@@ -19,22 +19,22 @@ if [ ! -f "$build/Makefile" ]; then
 fi
 "${clean_env[@]}" make -C "$build" -j"${BINLOC_JOBS:-2}" --no-print-directory >"$build/make.log" 2>&1 ||
   { tail -n 30 "$build/make.log"; exit 1; }
-results="$BINLOC_BUILD/test_results/noros"
-mkdir -p "$results"
 status=0
-(cd "$build" && "${clean_env[@]}" ctest --output-on-failure --output-junit "$results/ctest.xml") >"$build/ctest.log" 2>&1 ||
-  status=$?
+(cd "$build" && "${clean_env[@]}" ctest --output-on-failure) >"$build/ctest.log" 2>&1 || status=$?
 grep -E "tests passed|\*\*\*Failed|Not Run|Timeout" "$build/ctest.log" || true
 [ "$status" = 0 ] || tail -n 40 "$build/ctest.log"
 
 # The check can fail: on the catkin build's binloc_replay, whose bag_recording.cpp reads rosbag
-# and tf2, it must name ROS (skipped when the catkin workspace is not built).
+# and tf2 and which links librosbag_storage, it must name ROS in both (skipped when the catkin
+# workspace is not built).
 replay_cli="$BINLOC_BUILD/binloc_core/src/replay/CMakeFiles/binloc_replay_cli.dir"
 if [ -d "$replay_cli" ]; then
-  if "$BINLOC_ROOT/catkin_ws/src/binloc_core/test/no_ros/check_no_ros.py" \
-      --source-dir "$BINLOC_ROOT/catkin_ws/src/binloc_core" "$replay_cli" >"$build/check_catkin_replay.log" 2>&1 ||
-     ! grep -q "(source ros-ros-comm): ROS" "$build/check_catkin_replay.log"; then
-    echo "noros: check_no_ros.py did not find rosbag in the catkin build's binloc_replay; see $build/check_catkin_replay.log"
+  log="$build/check_catkin_replay.log"
+  if "$BINLOC_ROOT/catkin_ws/src/binloc_core/test/no_ros/check_no_ros.py" --source-dir \
+      "$BINLOC_ROOT/catkin_ws/src/binloc_core" "$replay_cli" "$BINLOC_DEVEL/bin/binloc_replay" >"$log" 2>&1 ||
+     ! grep -q "rosbag/bag.h: .*(source ros-ros-comm): ROS, read by" "$log" ||
+     ! grep -q "librosbag_storage.*(source ros-ros-comm): ROS, linked by" "$log"; then
+    echo "noros: check_no_ros.py did not find rosbag in the catkin build's binloc_replay; see $log"
     status=1
   fi
 fi
