@@ -8,7 +8,9 @@
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <gtest/gtest.h>
 #include <sys/socket.h>
+#include <sys/stat.h>
 #include <sys/un.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -420,4 +422,39 @@ TEST_F(SimBusTest, TraceIsReadByCanUtils) {
     EXPECT_NE(out.find("581   [8]  43 00 10 00 92 01 02 00"), std::string::npos) << out;
   }
   ::unlink(trace.c_str());
+}
+
+TEST(SimBusSecurity, TheSocketIsOwnerOnlyWhateverTheUmaskSoAnotherUserCannotJoinTheBus) {
+  const std::string path = uniqueSocketPath("owner");
+  const mode_t umask_before = ::umask(0);  // the most permissive: the bus alone must restrict it
+  SimCanBus bus(path);
+  bus.start();
+  ::umask(umask_before);
+  struct stat st {};
+  ASSERT_EQ(::stat(path.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISSOCK(st.st_mode));
+  EXPECT_EQ(st.st_mode & 07777, 0600u);
+  EXPECT_EQ(st.st_uid, ::getuid());
+  // Another user (nobody) is refused by the kernel: connect() needs write permission on the
+  // file. Only root can switch users, so the child runs only where the test runs as root.
+  if (::geteuid() != 0) GTEST_SKIP() << "not root: cannot try another user";
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(2);
+    sockaddr_un addr{};
+    addr.sun_family = AF_UNIX;
+    std::strncpy(addr.sun_path, path.c_str(), sizeof(addr.sun_path) - 1);
+    const int fd = ::socket(AF_UNIX, SOCK_SEQPACKET, 0);
+    const int rc = ::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
+    ::_exit(rc != 0 && errno == EACCES ? 0 : 1);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "exit 1: nobody connected (or failed otherwise), 2: could not become nobody";
+  // The owner still connects.
+  std::unique_ptr<CanBus> mine = CanBus::open("sim:" + path);
+  for (int i = 0; i < 200 && bus.stats().clients < 1; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_EQ(bus.stats().clients, 1);
 }

@@ -22,7 +22,7 @@ from can_bus_sniffer import BusSniffer  # noqa: E402
 from can_rostest_utils import NeckRig  # noqa: E402
 
 CONSUMER_TIME = 0.150  # s, master_heartbeat_timeout_ms (default)
-HEARTBEAT = 0.050      # s, master_heartbeat_ms (default): the last one left up to this before
+HEARTBEAT = 0.020      # s, master_heartbeat_ms (default): the last one left up to this before
 SCHEDULING = 0.100     # s, margin for a loaded machine (the drives' thread is SCHED_FIFO)
 RATE = 0.3             # rad/s, as in the issue's runs
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rostest: CanNeckNodelet + simulated bus + simulated drive in one nodelet manager.
 Enable and move to a target (joint_states tracks it), the command watchdog stops the motor,
-killing the drive's heartbeat is detected within 3 periods, stops the motion and is reported,
+killing the drive's heartbeat is detected within its 6.5-period time-out, stops the motion and is reported,
 and recover brings the drive back to operation enabled; a command naming an unknown joint, or
 with arrays of unequal length, moves nothing and is refused with an error that says why."""
 import os
@@ -61,7 +61,10 @@ class NeckMotion(unittest.TestCase):
         self.assertTrue(r.call('/drive/stop_heartbeat').success)
         self.assertTrue(r.wait_for(lambda: r.heartbeat_detection_ms() is not None, 3.0, r.velocity_command(0.5)),
                         'not reported: %s' % (r.diag.message if r.diag else None))
-        self.assertLessEqual(r.heartbeat_detection_ms(), 300)  # 3 periods of 100 ms
+        # The time-out of 6.5 periods of 100 ms (README, Heartbeat time-out), checked every
+        # SYNC.
+        self.assertLessEqual(r.heartbeat_detection_ms(), 650 + 50)  # 10 ms SYNC + a loaded machine
+        self.assertGreaterEqual(r.heartbeat_detection_ms(), 650)
         self.assertEqual(r.diag.level, 2)
         self.assertTrue(r.wait_for(lambda: abs(r.true_rate()) < 0.01, 2.0, r.velocity_command(0.5)))
         res = r.call('/neck/recover')

@@ -45,9 +45,9 @@ TEST(MasterLoss, TheDriveLeavesOperationEnabledWithinTheConsumerTimeWhenTheMaste
   // The master process dies (no step, no heartbeat, no SYNC) between two of its periods.
   const double died = r.t_;
   r.runDrivesOnly(1.0, [&] { return r.drive()->state() != State::kOperationEnabled; });
-  // Its last heartbeat went out at most one heartbeat period (50 ms) before it died.
+  // Its last heartbeat went out at most one heartbeat period (20 ms) before it died.
   EXPECT_LE(r.t_ - died, 0.150 + 0.002);
-  EXPECT_GE(r.t_ - died, 0.150 - 0.050 - 0.002);
+  EXPECT_GE(r.t_ - died, 0.150 - 0.020 - 0.002);
   r.runDrivesOnly(0.5);
   EXPECT_EQ(r.drive()->state(), State::kSwitchOnDisabled);  // quick stop done: 605A = 2
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);

@@ -131,7 +131,7 @@ TEST(NeckMaster, LostFramesAreCountedAsMissedTpdosAndTheDriveRidesThroughThem) {
   EXPECT_EQ(r.master()->status().tpdos_missed, s.tpdos_missed);  // none once the bus is clean again
 }
 
-TEST(NeckMaster, HeartbeatLossIsDetectedWithinThreePeriodsAndStopsTheMotion) {
+TEST(NeckMaster, HeartbeatLossIsDetectedWithinTheTimeOutOfSixAndAHalfPeriodsAndStopsTheMotion) {
   Rig r;
   ASSERT_TRUE(r.bringUp());
   ASSERT_TRUE(r.enable());
@@ -140,7 +140,9 @@ TEST(NeckMaster, HeartbeatLossIsDetectedWithinThreePeriodsAndStopsTheMotion) {
   const double killed = r.t_;
   r.drive()->inject(SimDrive::Fault::kHeartbeatStop, r.t_);
   ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master()->status().phase == MasterPhase::kHeartbeatLost; }, keep_moving));
-  EXPECT_LE(r.t_ - killed, 3 * 0.1);
+  // The last heartbeat came up to one period (100 ms) before; checked every SYNC (10 ms).
+  EXPECT_LE(r.t_ - killed, 6.5 * 0.1 + 0.01 + 1e-9);
+  EXPECT_GE(r.t_ - killed, 5.5 * 0.1);
   EXPECT_NE(r.master()->status().fault_text.find("heartbeat lost"), std::string::npos);
   EXPECT_TRUE(r.master()->status().fault);
   // The quick stop brings the joint to rest although commands keep coming.

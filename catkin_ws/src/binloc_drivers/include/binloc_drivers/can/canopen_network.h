@@ -26,7 +26,9 @@ struct CanopenNetworkConfig {
   double sync_period_s = 0.01;      // the SYNC period, written to every drive's 0x1006
   double reconnect_period_s = 1.0;  // bus absent or lost: open it again this often
   int master_node_id = 127;         // the master's own node id, for its heartbeat (no drive may use it)
-  int master_heartbeat_ms = 50;     // the master's heartbeat period (CiA 301 producer)
+  // The master's heartbeat period (CiA 301 producer): 20 ms, so that the drives' 150 ms consumer
+  // time trips only on 7 heartbeats lost in a row (src/can/README.md, Heartbeat time-out).
+  int master_heartbeat_ms = 20;
 
   // "" if usable, else one line naming the first bad parameter (as CanNeckNodelet's parameter
   // of that name) and the remedy.

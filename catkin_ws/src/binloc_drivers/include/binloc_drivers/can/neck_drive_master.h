@@ -21,8 +21,11 @@
 // heartbeat lost, bus lost) stops motion and is reported in status(); enable() does not clear
 // a fault, recover() does (fault reset edge, or a new bring-up when the drive was lost). After
 // a communication outage (bus-off, bus reconnected) a drive that was enabled is re-enabled
-// (resume_after_comm_outage); after a reboot of the drive itself (power loss, emergency stop) it is
-// reconfigured but left disabled. No command for command_timeout_s (0.3 s) ramps the joint to
+// (resume_after_comm_outage); when a lost heartbeat comes back (a heartbeat that is not a
+// boot-up), the bring-up runs again and a drive that was enabled is enabled once more, without
+// a fault reset: a drive in fault stays there until recover() (resume_after_heartbeat_loss);
+// after a reboot of the drive itself (power loss, emergency stop) it is reconfigured but left
+// disabled. No command for command_timeout_s (0.3 s) ramps the joint to
 // a stop (the command watchdog).
 // A drive absent at start-up is retried every retry_period_s with a one-line reason.
 // Thread-safety: the command and request methods and status() may be called from any thread.
@@ -48,7 +51,10 @@ class CanopenNetwork;
 struct NeckDriveConfig {
   int node_id = 1;                        // 1..127
   int heartbeat_period_ms = 100;          // written to the drive's 0x1017
-  double heartbeat_timeout_factor = 2.5;  // consumer time-out = factor x period (< 3 periods)
+  // The master's consumer time-out for the drive's heartbeat = factor x period: 6.5 periods trip
+  // only on 6 heartbeats lost in a row, about 5e-4 false trips per hour at 5 % frame loss
+  // (src/can/README.md, Heartbeat time-out); the drive stops by its own consumer much sooner.
+  double heartbeat_timeout_factor = 6.5;
   SdoClient::Options sdo;
   double boot_timeout_s = 1.0;            // wait for boot-up after NMT reset communication
   double retry_period_s = 1.0;            // drive absent / configuration failed: retry this often
@@ -63,6 +69,8 @@ struct NeckDriveConfig {
   bool start_in_position_mode = false;    // mode until the first command: CSP (true) or PV
   bool resume_after_comm_outage = true;   // bus-off / reconnection: re-enable (fault-reset once)
                                           // a drive that was enabled before
+  bool resume_after_heartbeat_loss = true;  // heartbeat back after a loss: a new bring-up, then
+                                            // re-enable once a drive that was enabled (no fault reset)
   int max_fault_reset_pulses = 5;
   int master_heartbeat_timeout_ms = 150;  // the drive's consumer time for the master (0x1016)
   int connection_loss_reaction = 3;       // 0x6007: 1 fault, 2 disable voltage, 3 quick stop
@@ -94,6 +102,7 @@ struct NeckDriveStatus {
   std::string bus_error;
   uint64_t sdo_retries = 0, sdo_timeouts = 0, sdo_aborts = 0, bringup_attempts = 0,
            emcy_count = 0, sync_count = 0;  // SYNCs this drive took part in
+  uint64_t automatic_recoveries = 0;  // re-enabled by itself after its heartbeat came back
   uint64_t tpdos_missed = 0;  // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
   std::string device_name;
   std::string modes;        // the operation modes chosen from 0x6502 for each kind of command
@@ -206,6 +215,10 @@ class NeckDriveMaster {
   // Requests and commands.
   bool enable_requested_ = false, fault_reset_requested_ = false, fault_reset_high_ = false;
   bool enabled_before_outage_ = false;
+  // Heartbeat loss: whether the drive was enabled when it was lost, and an automatic recovery
+  // under way (bring-up, then one enable) until the drive is enabled or found faulted.
+  bool enabled_at_heartbeat_loss_ = false, heartbeat_recovery_ = false;
+  uint64_t automatic_recoveries_ = 0;
   int fault_reset_pulses_ = 0;
   bool has_command_ = false, position_mode_ = false, watchdog_stopped_ = true;
   double command_value_ = 0.0, command_time_ = -1.0;

@@ -3,6 +3,7 @@
 #include <binloc_drivers/can/sim_can_bus.h>
 #include <poll.h>
 #include <sys/eventfd.h>
+#include <sys/stat.h>
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -66,6 +67,9 @@ void SimCanBus::start() {
     ::unlink(path_.c_str());
     rc = ::bind(listen_fd_, reinterpret_cast<sockaddr*>(&addr), sizeof(addr));
   }
+  // Whoever may connect may drive the neck: owner only (connecting needs write permission on
+  // the socket file). Before listen(), so nobody connects while the mode is still the umask's.
+  if (rc == 0) rc = ::chmod(path_.c_str(), 0600);
   if (rc != 0 || ::listen(listen_fd_, 16) != 0) {
     const std::string why = std::strerror(errno);
     ::close(listen_fd_);

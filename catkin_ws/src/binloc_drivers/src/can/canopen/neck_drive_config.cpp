@@ -22,8 +22,9 @@ std::string NeckDriveConfig::validate() const {
     return "heartbeat_period_ms must be 0..65535 (0x1017; 0 turns heartbeat supervision off), got " +
            std::to_string(heartbeat_period_ms);
   }
-  if (!(heartbeat_timeout_factor > 1.0 && heartbeat_timeout_factor < 3.0)) {
-    return "heartbeat_timeout_factor must be in (1, 3) producer periods" + got(heartbeat_timeout_factor);
+  if (!(heartbeat_timeout_factor > 1.0 && heartbeat_timeout_factor <= 16.0)) {
+    return "heartbeat_timeout_factor must be in (1, 16] producer periods (6.5 rides out 6 lost heartbeats)" +
+           got(heartbeat_timeout_factor);
   }
   if (!positive(sdo.timeout_s)) return "sdo_timeout must be a time > 0 s (50 ms suits 1 Mbit/s)" + got(sdo.timeout_s);
   if (sdo.max_retries < 0) return "sdo_retries must be >= 0, got " + std::to_string(sdo.max_retries);

@@ -169,6 +169,8 @@ void NeckDriveMaster::takeRequests(double now) {
   if (in.disable) {
     enable_requested_ = false;
     fault_reset_requested_ = false;
+    // Nothing re-enables a drive its operator disabled, whatever outage comes next.
+    enabled_before_outage_ = enabled_at_heartbeat_loss_ = heartbeat_recovery_ = false;
   }
   if (in.enable) enable_requested_ = true;
   if (in.recover) {
@@ -236,8 +238,18 @@ void NeckDriveMaster::onFrame(const can_frame& f, double now) {
         note_ = "drive node " + std::to_string(id) +
                 " rebooted unexpectedly (power loss or emergency stop?): reconfiguring it, disabled until enable";
         enabled_before_outage_ = enable_requested_ = false;
+        enabled_at_heartbeat_loss_ = heartbeat_recovery_ = false;
       }
       if (phase_ != MasterPhase::kConfigFailed) enterConfiguring(now);
+    } else if (phase_ == MasterPhase::kHeartbeatLost && config_.resume_after_heartbeat_loss) {
+      // The drive is heard again without having rebooted (frames lost, a cable out for a
+      // while): its state is unknown, so bring it up again, and enable it once if it was.
+      note_ = "drive node " + std::to_string(id) + " heartbeat back: new bring-up" +
+              (enabled_at_heartbeat_loss_ ? ", then enabling it once (automatic recovery)" : " (it was not enabled)");
+      enabled_before_outage_ = heartbeat_recovery_ = enabled_at_heartbeat_loss_;
+      enabled_at_heartbeat_loss_ = false;
+      bringup_fault_ = true;  // the heartbeat-lost text ends when the bring-up does
+      enterResetting(now);
     }
     return;
   }
@@ -512,8 +524,8 @@ void NeckDriveMaster::advanceConfiguration(double now) {
       fault_text_.clear();  // the drive is back
       bringup_fault_ = false;
     }
-    if (enabled_before_outage_ && config_.resume_after_comm_outage) {
-      enable_requested_ = true;  // it was enabled before the bus went away
+    if (enabled_before_outage_ && (heartbeat_recovery_ || config_.resume_after_comm_outage)) {
+      enable_requested_ = true;  // it was enabled before the bus or its heartbeat went away
     }
     enabled_before_outage_ = false;
     return;
@@ -563,10 +575,12 @@ void NeckDriveMaster::supervise(double now) {
     const double limit = config_.heartbeat_timeout_factor * config_.heartbeat_period_ms * 1e-3;
     if (last_heartbeat_ >= 0.0 && now - last_heartbeat_ > limit) {
       char b[160];
-      std::snprintf(b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, call recover",
-                    config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3);
+      std::snprintf(b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, %s",
+                    config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3,
+                    config_.resume_after_heartbeat_loss ? "brought up again when it returns" : "call recover");
       fail(MasterPhase::kHeartbeatLost, b);
-      enabled_before_outage_ = false;
+      enabled_at_heartbeat_loss_ = enable_requested_;
+      enabled_before_outage_ = heartbeat_recovery_ = false;
     }
   }
 }
@@ -584,6 +598,19 @@ void NeckDriveMaster::control(double now) {
                   (last_emcy_.empty() ? std::string() : ": " + last_emcy_) + "; call recover";
   }
   last_state_ = state;
+  if (heartbeat_recovery_ && phase_ == MasterPhase::kRunning) {
+    // The one automatic enable after a heartbeat loss ends enabled, or refused by a fault
+    // (which stays latched: only recover() resets it).
+    if (state == State::kOperationEnabled) {
+      ++automatic_recoveries_;
+      heartbeat_recovery_ = false;
+      note_ = "re-enabled automatically after the heartbeat came back (" + std::to_string(automatic_recoveries_) +
+              " automatic recoveries)";
+    } else if (!enable_requested_) {
+      heartbeat_recovery_ = false;
+      note_ = "not re-enabled after the heartbeat came back: the drive is in fault; call recover";
+    }
+  }
 
   cia402::Goal goal = enable_requested_ ? cia402::Goal::kEnabled : cia402::Goal::kDisabled;
   if (phase_ == MasterPhase::kHeartbeatLost) goal = cia402::Goal::kQuickStop;
@@ -724,6 +751,7 @@ void NeckDriveMaster::publish(double now, const can::CanBus* bus) {
   s.sdo_aborts = sdo_.aborts();
   s.bringup_attempts = attempts_;
   s.emcy_count = emcy_count_;
+  s.automatic_recoveries = automatic_recoveries_;
   s.sync_count = sync_count_;
   s.tpdos_missed = tpdos_missed_;
   copyIfChanged(s.device_name, device_name_);

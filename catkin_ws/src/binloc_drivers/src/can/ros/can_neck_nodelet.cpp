@@ -15,7 +15,7 @@
 //   socketcan:can0), sync_period (0.01 s), retry_period (1.0 s), trace ("" | candump log path
 //   | "-"), error_mask (CAN_ERR_* classes delivered, default: controller, bus-off, restarted,
 //   transceiver, tx time-out), restart_timeout_ms (2000: bus-off without restart -> the bus
-//   error names the restart command), master_node_id (127) and master_heartbeat_ms (50): the
+//   error names the restart command), master_node_id (127) and master_heartbeat_ms (20): the
 //   master's own heartbeat; the joints: ~joints, a list
 //   of {name, node_id, drive parameters, parent_frame, child_frame, axis}; without it one joint
 //   `joint_name` (neck_joint) at node_id (1). Drive parameters, at the top level for every
@@ -25,7 +25,9 @@
 //   (2.0 rad/s), acceleration_max (8.0 rad/s^2), following_error_window (0.1 rad),
 //   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command),
 //   master_heartbeat_timeout_ms (150: the drive's consumer time, 0x1016), connection_loss_reaction
-//   (3: quick stop; 1 fault, 2 disable voltage; 0x6007).
+//   (3: quick stop; 1 fault, 2 disable voltage; 0x6007), resume_after_heartbeat_loss (true: a
+//   lost heartbeat that comes back brings the drive up again and re-enables it once if it was
+//   enabled and is not in fault; false: it waits for ~recover).
 // Unloading the nodelet (or a clean shutdown of its manager) disables every drive and sends
 // it NMT pre-operational; a killed manager is detected by the drives' heartbeat consumers.
 //   realtime_priority (0 = normal scheduling; >0 = SCHED_FIFO, warns and continues if refused),
@@ -275,6 +277,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("SDO aborts", s.sdo_aborts);
     d.add("bring-up attempts", s.bringup_attempts);
     d.add("EMCY count", s.emcy_count);
+    d.add("automatic recoveries", s.automatic_recoveries);
     d.add("last EMCY", s.last_emcy);
     d.add("device name", s.device_name);
     d.add("operation modes", s.modes);

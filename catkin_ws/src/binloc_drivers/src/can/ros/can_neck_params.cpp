@@ -41,7 +41,8 @@ const IntParam kInts[] = {
     {"connection_loss_reaction", [](NeckDriveConfig& c) -> int& { return c.connection_loss_reaction; }},
 };
 // A joint's entry may also hold these (the rest of the known names are the tables').
-const char* const kJointOnly[] = {"name", "parent_frame", "child_frame", "axis", "home_at_start", "mode"};
+const char* const kJointOnly[] = {"name", "parent_frame", "child_frame", "axis", "home_at_start", "mode",
+                                   "resume_after_heartbeat_loss"};
 
 class Reader {
  public:
@@ -93,6 +94,7 @@ bool readDrive(const Reader& r, NeckDriveConfig* c, std::string* why) {
     if (!r.get(p.name, &p.field(*c), why)) return false;
   }
   if (!r.get("home_at_start", &c->home_at_start, why)) return false;
+  if (!r.get("resume_after_heartbeat_loss", &c->resume_after_heartbeat_loss, why)) return false;
   std::string mode = c->start_in_position_mode ? "position" : "velocity";
   if (!r.get("mode", &mode, why)) return false;
   if (mode != "velocity" && mode != "position") {
