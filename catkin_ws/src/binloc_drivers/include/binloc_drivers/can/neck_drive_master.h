@@ -117,6 +117,7 @@ class NeckDriveMaster {
   NeckDriveMaster(const NeckDriveMaster&) = delete;
   NeckDriveMaster& operator=(const NeckDriveMaster&) = delete;
 
+  // Clamped to the joint limits; a non-finite value is ignored (the watchdog stops the joint).
   void commandVelocity(double velocity, double now);  // rad/s, profile velocity mode
   void commandPosition(double position, double now);  // rad, cyclic synchronous position
   void enable();

@@ -84,7 +84,10 @@ bool NeckDriveMaster::send(const can_frame& f) { return bus_open_ && send_(f); }
 
 // ---- requests (any thread) -------------------------------------------------------------
 
+// A non-finite command is not taken: clamping NaN (std::min/max) would give the limit, full
+// speed or the end stop. It does not feed the watchdog either, so only NaNs stop the joint.
 void NeckDriveMaster::commandVelocity(double velocity, double now) {
+  if (!std::isfinite(velocity)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   inbox_.has_command = true;
   inbox_.position_mode = false;
@@ -93,6 +96,7 @@ void NeckDriveMaster::commandVelocity(double velocity, double now) {
 }
 
 void NeckDriveMaster::commandPosition(double position, double now) {
+  if (!std::isfinite(position)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   inbox_.has_command = true;
   inbox_.position_mode = true;

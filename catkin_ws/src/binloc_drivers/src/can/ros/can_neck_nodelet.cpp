@@ -52,6 +52,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <pluginlib/class_list_macros.hpp>
 #include <thread>
 #include <unordered_map>
@@ -100,6 +101,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
     if (!why.empty()) return refuse(why);
     rt_priority_ = p.realtime_priority;
     service_timeout_ = p.service_timeout;
+    command_timeout_ = p.joints.front().drive.command_timeout_s;
     network_.reset(new canopen::CanopenNetwork(p.network));
     std::string ids;
     for (const CanNeckJoint& j : p.joints) {
@@ -156,9 +158,29 @@ class CanNeckNodelet : public nodelet::Nodelet {
     }
   }
 
+  // Two writers on neck/command are a configuration error on a robot (ROS 1 cannot stop a second
+  // one): the node commanding the neck keeps it while its commands are fresh (command_timeout);
+  // another node's commands meanwhile are refused and reported, naming both (connection header
+  // `callerid`). Once the first is quiet for command_timeout, the other takes over.
+  bool takeCommander(const std::string& caller, double now) {
+    std::lock_guard<std::mutex> lock(commander_mutex_);
+    if (commander_.empty() || caller == commander_ || now - commander_time_ > command_timeout_) {
+      commander_ = caller;
+      commander_time_ = now;
+      return true;
+    }
+    intruder_ = caller;
+    intruder_time_ = now;
+    NODELET_ERROR_THROTTLE(1.0, "CanNeckNodelet: refusing neck/command from %s: %s is commanding the neck (two "
+                           "publishers on neck/command; stop one of them)", caller.c_str(), commander_.c_str());
+    return false;
+  }
+
   // All or nothing: a message that cannot be obeyed entirely moves no joint.
-  void onCommand(const binloc_msgs::NeckCommand::ConstPtr& msg) {
+  void onCommand(const ros::MessageEvent<binloc_msgs::NeckCommand const>& event) {
     const double now = monotonicNow();
+    if (!takeCommander(event.getPublisherName(), now)) return;
+    const binloc_msgs::NeckCommand::ConstPtr msg = event.getConstMessage();
     const size_t n = msg->name.size();
     if (msg->mode.size() != n || msg->velocity.size() != n || msg->position.size() != n) {
       return refuseCommand("name, mode, velocity and position must have one entry per joint, got " +
@@ -239,7 +261,17 @@ class CanNeckNodelet : public nodelet::Nodelet {
     const NeckDriveStatus s = j.master->status();
     using diagnostic_msgs::DiagnosticStatus;
     const bool enabled = s.drive_state == cia402::State::kOperationEnabled;
-    if (s.fault) {
+    std::string commander, intruder;
+    {
+      std::lock_guard<std::mutex> lock(commander_mutex_);
+      commander = commander_;
+      // Reported while the refused one keeps publishing, and for a while after.
+      if (!intruder_.empty() && monotonicNow() - intruder_time_ < kIntruderReportS) intruder = intruder_;
+    }
+    if (!intruder.empty()) {
+      d.summary(DiagnosticStatus::ERROR, "two publishers on neck/command: " + commander + " commands the neck, " +
+                                             intruder + "'s commands are refused (stop one of them)");
+    } else if (s.fault) {
       d.summary(DiagnosticStatus::ERROR, s.fault_text.empty() ? cia402::stateName(s.drive_state) : s.fault_text);
     } else if (s.phase == MasterPhase::kRunning && !s.detects_master_loss) {
       d.summary(DiagnosticStatus::WARN, s.master_loss);
@@ -284,6 +316,8 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("master loss", s.master_loss);
     d.add("position units", s.units);
     d.add("last event", s.note);
+    d.add("commanded by", commander);
+    d.add("refused publisher", intruder);
   }
 
   // Asks every joint's master, then waits (in the service thread, never in the SYNC loop) until
@@ -345,6 +379,11 @@ class CanNeckNodelet : public nodelet::Nodelet {
   std::atomic<bool> running_{false};
   int rt_priority_ = 0;
   double service_timeout_ = 3.0;
+  static constexpr double kIntruderReportS = 2.0;
+  double command_timeout_ = 0.3;  // the first joint's: how long a commander keeps the neck
+  std::mutex commander_mutex_;    // the command and diagnostics callbacks may run in parallel
+  std::string commander_, intruder_;  // callerids
+  double commander_time_ = 0.0, intruder_time_ = 0.0;
   ros::Publisher joint_pub_;
   ros::Subscriber command_sub_;
   ros::ServiceServer enable_srv_, disable_srv_, recover_srv_;
