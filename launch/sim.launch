@@ -11,6 +11,12 @@
          roslaunch launch/sim.launch                       # rviz, info_gradient, source behind-left
          roslaunch launch/sim.launch headless:=true record:=/tmp/run.bag strategy:=rotation
   -->
+  <!-- Who may drive the robot: ROS 1 has no authentication, so every node of the simulation
+       listens on loopback only (the master too when roslaunch starts it: scripts/sim_record.sh
+       and make demo run it with ROS_IP=127.0.0.1 in a network namespace of their own).
+       robot.launch leaves these to the robot's network setup. -->
+  <env name="ROS_IP" value="127.0.0.1"/>
+  <env name="ROS_HOSTNAME" value="127.0.0.1"/>
   <!-- the run -->
   <arg name="strategy" default="info_gradient" doc="static | rotation | circular | info_gradient | info_horizon"/>
   <arg name="params" default="" doc="absolute path of a binloc parameter file (likelihood, filter, controller sections: binloc_replay --params); empty: defaults"/>

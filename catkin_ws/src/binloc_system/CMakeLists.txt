@@ -27,6 +27,7 @@ if(CATKIN_ENABLE_TESTING)
   # own name (results: rostest-system_<name>.xml).
   catkin_add_nosetests(test/test_binloc_plot.py)
   catkin_add_nosetests(test/test_soak_analysis.py)
+  catkin_add_nosetests(test/test_network_exposure.py)
   catkin_add_nosetests(test/test_binloc_replay_bag.py DEPENDENCIES binloc_replay_cli)
   foreach(t closed_loop robot_launch bag_static bag_rotation bag_info_gradient rviz_inspect)
     catkin_run_tests_target("rostest" system_${t}.test "rostest-system_${t}.xml"

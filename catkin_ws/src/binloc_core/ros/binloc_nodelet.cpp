@@ -8,6 +8,7 @@
 #include <tf2/utils.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <pluginlib/class_list_macros.hpp>
@@ -88,7 +89,9 @@ void BinlocNodelet::onInit() {
   pnh.param("cpu", rt.cpu, rt.cpu);
   std::string timing_log, lcm_url;
   pnh.param("timing_log", timing_log, std::string());
-  pnh.param("lcm_url", lcm_url, std::string());
+  // ttl=0 unless asked otherwise: LCM's multicast stays on this host (no authentication on it).
+  const char* lcm_env = std::getenv("LCM_DEFAULT_URL");
+  pnh.param("lcm_url", lcm_url, std::string(lcm_env && *lcm_env ? lcm_env : "udpm://239.255.76.67:7667?ttl=0"));
   bool lcm_mirror = true;
   pnh.param("lcm", lcm_mirror, true);
 
