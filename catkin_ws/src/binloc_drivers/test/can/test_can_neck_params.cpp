@@ -129,3 +129,20 @@ TEST(CanNeckParams, RefusalsNameTheJointTheParameterAndTheRemedy) {
     EXPECT_EQ(why.rfind(k.expected, 0), 0u) << "got: " << why << "\nexpected: " << k.expected;
   }
 }
+
+TEST(CanNeckParams, TheAutomaticRecoveryAfterAHeartbeatLossIsOnByDefaultAndTurnsOffPerJoint) {
+  CanNeckParams p;
+  ASSERT_EQ(parseCanNeckParams(XmlRpcValue(), &p), "");
+  EXPECT_TRUE(p.joints[0].drive.resume_after_heartbeat_loss);
+  XmlRpcValue v;
+  v["resume_after_heartbeat_loss"] = false;
+  XmlRpcValue tilt = joint("tilt", 2);
+  tilt["resume_after_heartbeat_loss"] = true;
+  v["joints"] = list({joint("pan", 1), tilt});
+  ASSERT_EQ(parseCanNeckParams(v, &p), "");
+  EXPECT_FALSE(p.joints[0].drive.resume_after_heartbeat_loss);  // the top level's
+  EXPECT_TRUE(p.joints[1].drive.resume_after_heartbeat_loss);   // its own
+  XmlRpcValue wrong;
+  wrong["resume_after_heartbeat_loss"] = 0;
+  EXPECT_NE(parseCanNeckParams(wrong, &p).find("resume_after_heartbeat_loss"), std::string::npos);
+}

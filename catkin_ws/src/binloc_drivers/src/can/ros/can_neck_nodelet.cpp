@@ -3,7 +3,9 @@
 // Subscribes  neck/command     binloc_msgs/NeckCommand: name[i] is commanded with mode[i]
 //                              (VELOCITY: velocity[i] rad/s, POSITION: position[i] rad); a
 //                              message naming an unknown joint or with arrays of unequal length
-//                              is refused whole (a throttled error says why)
+//                              is refused whole (a throttled error says why); a second
+//                              publisher while one commands the neck is refused and reported
+//                              (ERROR diagnostics naming both caller ids)
 // Publishes   joint_states     sensor_msgs/JointState (every joint, stamped with its TPDO's arrival)
 //             tf               per joint parent_frame -> child_frame, a rotation by the joint
 //                              angle about its axis (default: neck_link -> head, yaw)
