@@ -85,7 +85,10 @@ TEST(HeartbeatRecovery, ARealLossOfOneSecondTripsAndTheReturningHeartbeatReEnabl
   r.run(1.0, [&] { r.keepMoving(); });
   r.outage(1.0);
   EXPECT_TRUE(r.lost());
+  // The soak's operator stand-in still calls recover for a heartbeat that never returns.
   EXPECT_NE(r.master()->status().fault_text.find("heartbeat lost"), std::string::npos);
+  EXPECT_NE(r.master()->status().fault_text.find("brought up again if it returns, else call recover"),
+            std::string::npos) << r.master()->status().fault_text;
   EXPECT_NE(r.drive()->state(), State::kOperationEnabled);  // its own consumer stopped it meanwhile
   ASSERT_TRUE(r.runUntil(3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); })) << r.master()->status().fault_text;
   NeckDriveStatus s = r.master()->status();
@@ -112,7 +115,7 @@ TEST(HeartbeatRecovery, WithTheAutomaticRecoveryOffTheDriveStaysDisabledUntilRec
   });
   NeckDriveStatus s = r.master()->status();
   EXPECT_TRUE(r.lost());
-  EXPECT_NE(s.fault_text.find("call recover"), std::string::npos) << s.fault_text;
+  EXPECT_NE(s.fault_text.find("quick stop, call recover"), std::string::npos) << s.fault_text;
   EXPECT_EQ(s.automatic_recoveries, 0u);
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);
   r.master()->recover();

@@ -581,7 +581,7 @@ void NeckDriveMaster::supervise(double now) {
       char b[160];
       std::snprintf(b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, %s",
                     config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3,
-                    config_.resume_after_heartbeat_loss ? "brought up again when it returns" : "call recover");
+                    config_.resume_after_heartbeat_loss ? "brought up again if it returns, else call recover" : "call recover");
       fail(MasterPhase::kHeartbeatLost, b);
       enabled_at_heartbeat_loss_ = enable_requested_;
       enabled_before_outage_ = heartbeat_recovery_ = false;
