@@ -3,7 +3,9 @@
 // Subscribes  neck/command     binloc_msgs/NeckCommand: name[i] is commanded with mode[i]
 //                              (VELOCITY: velocity[i] rad/s, POSITION: position[i] rad); a
 //                              message naming an unknown joint or with arrays of unequal length
-//                              is refused whole (a throttled error says why)
+//                              is refused whole (a throttled error says why); a second
+//                              publisher while one commands the neck is refused and reported
+//                              (ERROR diagnostics naming both caller ids)
 // Publishes   joint_states     sensor_msgs/JointState (every joint, stamped with its TPDO's arrival)
 //             tf               per joint parent_frame -> child_frame, a rotation by the joint
 //                              angle about its axis (default: neck_link -> head, yaw)
@@ -15,7 +17,7 @@
 //   socketcan:can0), sync_period (0.01 s), retry_period (1.0 s), trace ("" | candump log path
 //   | "-"), error_mask (CAN_ERR_* classes delivered, default: controller, bus-off, restarted,
 //   transceiver, tx time-out), restart_timeout_ms (2000: bus-off without restart -> the bus
-//   error names the restart command), master_node_id (127) and master_heartbeat_ms (50): the
+//   error names the restart command), master_node_id (127) and master_heartbeat_ms (20): the
 //   master's own heartbeat; the joints: ~joints, a list
 //   of {name, node_id, drive parameters, parent_frame, child_frame, axis}; without it one joint
 //   `joint_name` (neck_joint) at node_id (1). Drive parameters, at the top level for every
@@ -25,7 +27,9 @@
 //   (2.0 rad/s), acceleration_max (8.0 rad/s^2), following_error_window (0.1 rad),
 //   command_timeout (0.3 s), mode (velocity | position: the drive mode until the first command),
 //   master_heartbeat_timeout_ms (150: the drive's consumer time, 0x1016), connection_loss_reaction
-//   (3: quick stop; 1 fault, 2 disable voltage; 0x6007).
+//   (3: quick stop; 1 fault, 2 disable voltage; 0x6007), resume_after_heartbeat_loss (true: a
+//   lost heartbeat that comes back brings the drive up again and re-enables it once if it was
+//   enabled and is not in fault; false: it waits for ~recover).
 // Unloading the nodelet (or a clean shutdown of its manager) disables every drive and sends
 // it NMT pre-operational; a killed manager is detected by the drives' heartbeat consumers.
 //   realtime_priority (0 = normal scheduling; >0 = SCHED_FIFO, warns and continues if refused),
@@ -50,6 +54,7 @@
 #include <deque>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <pluginlib/class_list_macros.hpp>
 #include <thread>
 #include <unordered_map>
@@ -98,6 +103,7 @@ class CanNeckNodelet : public nodelet::Nodelet {
     if (!why.empty()) return refuse(why);
     rt_priority_ = p.realtime_priority;
     service_timeout_ = p.service_timeout;
+    command_timeout_ = p.joints.front().drive.command_timeout_s;
     network_.reset(new canopen::CanopenNetwork(p.network));
     std::string ids;
     for (const CanNeckJoint& j : p.joints) {
@@ -154,9 +160,29 @@ class CanNeckNodelet : public nodelet::Nodelet {
     }
   }
 
+  // Two writers on neck/command are a configuration error on a robot (ROS 1 cannot stop a second
+  // one): the node commanding the neck keeps it while its commands are fresh (command_timeout);
+  // another node's commands meanwhile are refused and reported, naming both (connection header
+  // `callerid`). Once the first is quiet for command_timeout, the other takes over.
+  bool takeCommander(const std::string& caller, double now) {
+    std::lock_guard<std::mutex> lock(commander_mutex_);
+    if (commander_.empty() || caller == commander_ || now - commander_time_ > command_timeout_) {
+      commander_ = caller;
+      commander_time_ = now;
+      return true;
+    }
+    intruder_ = caller;
+    intruder_time_ = now;
+    NODELET_ERROR_THROTTLE(1.0, "CanNeckNodelet: refusing neck/command from %s: %s is commanding the neck (two "
+                           "publishers on neck/command; stop one of them)", caller.c_str(), commander_.c_str());
+    return false;
+  }
+
   // All or nothing: a message that cannot be obeyed entirely moves no joint.
-  void onCommand(const binloc_msgs::NeckCommand::ConstPtr& msg) {
+  void onCommand(const ros::MessageEvent<binloc_msgs::NeckCommand const>& event) {
     const double now = monotonicNow();
+    if (!takeCommander(event.getPublisherName(), now)) return;
+    const binloc_msgs::NeckCommand::ConstPtr msg = event.getConstMessage();
     const size_t n = msg->name.size();
     if (msg->mode.size() != n || msg->velocity.size() != n || msg->position.size() != n) {
       return refuseCommand("name, mode, velocity and position must have one entry per joint, got " +
@@ -237,7 +263,17 @@ class CanNeckNodelet : public nodelet::Nodelet {
     const NeckDriveStatus s = j.master->status();
     using diagnostic_msgs::DiagnosticStatus;
     const bool enabled = s.drive_state == cia402::State::kOperationEnabled;
-    if (s.fault) {
+    std::string commander, intruder;
+    {
+      std::lock_guard<std::mutex> lock(commander_mutex_);
+      commander = commander_;
+      // Reported while the refused one keeps publishing, and for a while after.
+      if (!intruder_.empty() && monotonicNow() - intruder_time_ < kIntruderReportS) intruder = intruder_;
+    }
+    if (!intruder.empty()) {
+      d.summary(DiagnosticStatus::ERROR, "two publishers on neck/command: " + commander + " commands the neck, " +
+                                             intruder + "'s commands are refused (stop one of them)");
+    } else if (s.fault) {
       d.summary(DiagnosticStatus::ERROR, s.fault_text.empty() ? cia402::stateName(s.drive_state) : s.fault_text);
     } else if (s.phase == MasterPhase::kRunning && !s.detects_master_loss) {
       d.summary(DiagnosticStatus::WARN, s.master_loss);
@@ -275,12 +311,15 @@ class CanNeckNodelet : public nodelet::Nodelet {
     d.add("SDO aborts", s.sdo_aborts);
     d.add("bring-up attempts", s.bringup_attempts);
     d.add("EMCY count", s.emcy_count);
+    d.add("automatic recoveries", s.automatic_recoveries);
     d.add("last EMCY", s.last_emcy);
     d.add("device name", s.device_name);
     d.add("operation modes", s.modes);
     d.add("master loss", s.master_loss);
     d.add("position units", s.units);
     d.add("last event", s.note);
+    d.add("commanded by", commander);
+    d.add("refused publisher", intruder);
   }
 
   // Asks every joint's master, then waits (in the service thread, never in the SYNC loop) until
@@ -342,6 +381,11 @@ class CanNeckNodelet : public nodelet::Nodelet {
   std::atomic<bool> running_{false};
   int rt_priority_ = 0;
   double service_timeout_ = 3.0;
+  static constexpr double kIntruderReportS = 2.0;
+  double command_timeout_ = 0.3;  // the first joint's: how long a commander keeps the neck
+  std::mutex commander_mutex_;    // the command and diagnostics callbacks may run in parallel
+  std::string commander_, intruder_;  // callerids
+  double commander_time_ = 0.0, intruder_time_ = 0.0;
   ros::Publisher joint_pub_;
   ros::Subscriber command_sub_;
   ros::ServiceServer enable_srv_, disable_srv_, recover_srv_;
