@@ -4,7 +4,7 @@
 add_library(binloc_component_nodelet binloc_nodelet.cpp port_messages.cpp)
 target_include_directories(binloc_component_nodelet PRIVATE ${catkin_INCLUDE_DIRS} /usr/include/pluginlib
   /usr/include/class_loader)
-target_link_libraries(binloc_component_nodelet binloc_component binloc_replay ${catkin_LIBRARIES} lcm)
+target_link_libraries(binloc_component_nodelet binloc_component binloc_io_params ${catkin_LIBRARIES} lcm)
 add_dependencies(binloc_component_nodelet ${catkin_EXPORTED_TARGETS})
 if(TARGET binloc_msgs_lcm_gen)
   add_dependencies(binloc_component_nodelet binloc_msgs_lcm_gen)

@@ -9,11 +9,10 @@
 
 #include <cmath>
 #include <cstring>
-#include <sstream>
 #include <pluginlib/class_list_macros.hpp>
 
 #include "binloc/component/maths_pipeline.h"
-#include "binloc/replay/offline_pipeline.h"
+#include "binloc/io/pipeline_params.h"
 
 namespace binloc_core {
 
@@ -24,10 +23,13 @@ const char* kPosteriorChannel = "BINLOC_POSTERIOR";
 const char* kCommandChannel = "BINLOC_MOTION_COMMAND";
 const char* kNeckChannel = "BINLOC_NECK_STATE";
 
-std::string endReason(const ActivityEvent& e) {
-  if (e.end == ActivityEnd::succeeded) return "entropy below the goal's threshold";
-  if (e.end == ActivityEnd::failed) return std::string(e.exception.name()) + ": " + e.exception.detail;
-  return "interrupted";
+// The component's diagnostics policy (diagnostics.h) into diagnostic_updater.
+static_assert(static_cast<int>(Level::warn) == diagnostic_msgs::DiagnosticStatus::WARN &&
+                  static_cast<int>(Level::stale) == diagnostic_msgs::DiagnosticStatus::STALE,
+              "Level follows diagnostic_msgs' levels");
+void copyStatus(const Status& from, diagnostic_updater::DiagnosticStatusWrapper& to) {
+  to.summary(static_cast<unsigned char>(from.level), from.message);
+  for (const auto& kv : from.values) to.add(kv.first, kv.second);
 }
 }  // namespace
 
@@ -53,14 +55,8 @@ void BinlocNodelet::onInit() {
       maths.likelihood = file.likelihood;
       maths.filter = file.filter;
       maths.control = file.controller;
-      const ComponentOptions tasks;  // the component runs with the default task periods
-      const double control_period = 1e-9 * static_cast<double>(tasks.filter_period_ns * tasks.control_multiple);
-      if (std::abs(maths.control.period - control_period) > 1e-9) {
-        std::ostringstream e;
-        e << params_file << ": parameter 'controller.period' is " << maths.control.period
-          << " s; it must be the control task's period, " << control_period << " s";
-        throw std::invalid_argument(e.str());
-      }
+      const std::string bad = ComponentOptions().validate(maths.control.period);  // the default task periods
+      if (!bad.empty()) throw std::invalid_argument(params_file + ": " + bad);
     } catch (const std::exception& e) {
       NODELET_FATAL("binloc: not started: ~params: %s", e.what());
       return;
@@ -72,11 +68,17 @@ void BinlocNodelet::onInit() {
   Attributes attributes;
   std::string strategy = params_file.empty() ? attributes.strategy : maths.control.strategy, error;
   pnh.param("strategy", strategy, strategy);
-  pnh.param("no_audio_timeout", attributes.no_audio_timeout, attributes.no_audio_timeout);
-  pnh.param("tf_tolerance", attributes.tf_tolerance, attributes.tf_tolerance);
-  pnh.param("phase_lock", attributes.phase_lock, attributes.phase_lock);
-  pnh.param("phase_margin", attributes.phase_margin, attributes.phase_margin);
-  pnh.param("late_chunk_grace", attributes.late_chunk_grace, attributes.late_chunk_grace);
+  for (const binloc::Param<Attributes>& p : Attributes::table().params()) {  // validated by the component
+    if (p.kind == binloc::ParamKind::boolean) {
+      bool value = p.get(attributes) != 0.0;
+      pnh.param(p.name, value, value);
+      p.set(attributes, value ? 1.0 : 0.0);
+    } else {
+      double value = p.get(attributes);
+      pnh.param(p.name, value, value);
+      p.set(attributes, value);
+    }
+  }
   pnh.param("odom_frame", frames_.odom, frames_.odom);
   pnh.param("head_frame", frames_.head, frames_.head);
   pnh.param("source_frame", frames_.source, frames_.source);
@@ -143,11 +145,12 @@ void BinlocNodelet::onInit() {
 
   diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
   diagnostics_->setHardwareID("binloc");
-  diagnostics_->add("binloc: filter task", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnoseTask(s, 0); });
-  diagnostics_->add("binloc: control task", [this](diagnostic_updater::DiagnosticStatusWrapper& s) { diagnoseTask(s, 1); });
-  diagnostics_->add("binloc: inputs", this, &BinlocNodelet::diagnoseInputs);
+  using Wrapper = diagnostic_updater::DiagnosticStatusWrapper;
+  diagnostics_->add("binloc: filter task", [this](Wrapper& s) { copyStatus(taskStatus(last_state_, 0), s); });
+  diagnostics_->add("binloc: control task", [this](Wrapper& s) { copyStatus(taskStatus(last_state_, 1), s); });
+  diagnostics_->add("binloc: inputs", [this](Wrapper& s) { copyStatus(inputStatus(last_state_), s); });
   diagnostics_->add("binloc: latency", this, &BinlocNodelet::diagnoseLatency);
-  diagnostics_->add("binloc: bad numbers", this, &BinlocNodelet::diagnoseBadNumbers);
+  diagnostics_->add("binloc: bad numbers", [this](Wrapper& s) { copyStatus(bad_numbers_.report(last_state_), s); });
 
   // ---- tasks
   running_ = true;
@@ -284,25 +287,18 @@ void BinlocNodelet::goalCallback(Server::GoalHandle goal) {
     return;
   }
   goal.setAccepted();
-  // A newer goal interrupts the running one (GenoM "interrupts Localize").
-  for (auto& entry : goals_) cancel_reasons_.emplace(entry.first, "interrupted by goal " + std::to_string(id));
-  goals_[id] = goal;
+  goals_.accept(id, goal);
 }
 
 void BinlocNodelet::cancelCallback(Server::GoalHandle goal) {
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  for (auto& entry : goals_) {
-    if (entry.second == goal) {
-      cancel_reasons_[entry.first] = "cancelled";
-      component_->interruptLocalize(entry.first);
-    }
-  }
+  for (const std::uint32_t instance : goals_.cancel(goal)) component_->interruptLocalize(instance);
 }
 
 bool BinlocNodelet::stopService(binloc_msgs::Stop::Request&, binloc_msgs::Stop::Response& res) {
   {
     std::lock_guard<std::mutex> lock(goals_mutex_);
-    for (auto& entry : goals_) cancel_reasons_[entry.first] = "interrupted by Stop";
+    goals_.stopAll();
   }
   component_->interruptLocalize(0);
   res.ok = true;
@@ -406,12 +402,11 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
 
   // Feedback to the goal that runs now.
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  auto running = goals_.find(last_state_.activity_instance);
-  if (running != goals_.end()) {
+  if (Server::GoalHandle* running = goals_.find(last_state_.activity_instance)) {
     binloc_msgs::LocalizeFeedback feedback;
     feedback.entropy = msg->entropy;
     feedback.estimate = *msg;
-    running->second.publishFeedback(feedback);
+    running->publishFeedback(feedback);
   }
 }
 
@@ -459,73 +454,24 @@ void BinlocNodelet::publishNeckLcm() {
 
 void BinlocNodelet::finishGoal(const ActivityEvent& event) {
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  auto it = goals_.find(event.instance);
-  if (it == goals_.end()) return;
+  Server::GoalHandle goal;
+  GoalOutcome outcome;
+  if (!goals_.finish(event, goal, outcome)) return;
   binloc_msgs::LocalizeResult result;
   toMsg(event.estimate, frames_.head, result.estimate);
-  result.success = event.end == ActivityEnd::succeeded;
+  result.success = outcome.verdict == GoalOutcome::Verdict::succeeded;
   result.exception = event.exception.name();
-  result.detail = event.exception.detail;
-  if (event.end == ActivityEnd::succeeded) {
-    it->second.setSucceeded(result, endReason(event));
-  } else if (event.end == ActivityEnd::failed) {
-    it->second.setAborted(result, endReason(event));
+  result.detail = outcome.detail;
+  if (outcome.verdict == GoalOutcome::Verdict::succeeded) {
+    goal.setSucceeded(result, outcome.text);
+  } else if (outcome.verdict == GoalOutcome::Verdict::aborted) {
+    goal.setAborted(result, outcome.text);
   } else {
-    const auto reason = cancel_reasons_.find(event.instance);
-    result.detail = reason != cancel_reasons_.end() ? reason->second : "interrupted";
-    it->second.setCanceled(result, result.detail);
+    goal.setCanceled(result, outcome.text);
   }
-  cancel_reasons_.erase(event.instance);
-  goals_.erase(it);
 }
 
 // ------------------------------------------------------------------- diagnostics
-
-void BinlocNodelet::diagnoseTask(diagnostic_updater::DiagnosticStatusWrapper& status, std::size_t task) {
-  if (task >= last_state_.task_count) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::STALE, "task not running yet");
-    return;
-  }
-  const TaskStats& t = last_state_.tasks[task];
-  if (t.deadline_misses > 0) {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu deadline misses in %lu runs",
-                    static_cast<unsigned long>(t.deadline_misses), static_cast<unsigned long>(t.cycles));
-  } else {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "%lu runs, no deadline miss", static_cast<unsigned long>(t.cycles));
-  }
-  status.add("period (s)", t.period_ns * 1e-9);
-  status.add("runs", t.cycles);
-  status.add("deadline misses", t.deadline_misses);
-  status.add("compute last (ms)", t.compute_last_ns * 1e-6);
-  status.add("compute max (ms)", t.compute_max_ns * 1e-6);
-  status.add("compute mean (ms)", t.compute_mean_ns * 1e-6);
-  status.add("jitter last (ms)", t.jitter_last_ns * 1e-6);
-  status.add("jitter max (ms)", t.jitter_max_ns * 1e-6);
-  status.add("SCHED_FIFO", last_state_.fifo);
-  status.add("memory locked", last_state_.memory_locked);
-}
-
-void BinlocNodelet::diagnoseInputs(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  const StatePort& s = last_state_;
-  if (s.audio_age < 0.0) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::WARN, "no audio yet");
-  } else if (s.audio_age > 0.5) {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "no audio for %.1f s", s.audio_age);
-  } else if (!s.head_pose_known) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "head pose (odom -> head) unknown");
-  } else if (s.neck_fault) {
-    status.summary(diagnostic_msgs::DiagnosticStatus::ERROR, "neck fault");
-  } else {
-    status.summary(diagnostic_msgs::DiagnosticStatus::OK, "audio, head pose and neck ok");
-  }
-  status.add("audio age (s)", s.audio_age);
-  status.add("audio gaps", s.audio_gaps);
-  status.add("audio chunks dropped", s.audio_dropped_chunks);
-  status.add("filter waits for a late chunk", s.late_chunk_waits);
-  status.add("windows", s.windows);
-  status.add("filter steps", s.filter_steps);
-  status.add("last exception", std::string(s.last_exception.name()) + " " + s.last_exception.detail);
-}
 
 void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status) {
   if (posterior_latency_.count() == 0) {
@@ -541,42 +487,6 @@ void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper&
     status.add("audio-to-command p50 (ms)", command_latency_.percentile(0.5) * 1e3);
     status.add("audio-to-command p99 (ms)", command_latency_.percentile(0.99) * 1e3);
   }
-}
-
-void BinlocNodelet::diagnoseBadNumbers(diagnostic_updater::DiagnosticStatusWrapper& status) {
-  const StatePort& s = last_state_;
-  const std::uint64_t windows = s.nonfinite_windows + s.silent_windows;
-  const std::uint64_t total = s.nonfinite_chunks + windows + s.nonfinite_inputs + s.filter.total() + s.posterior_rejections;
-  // The counts are the record; the level says whether bad numbers arrived since the last report:
-  // WARN when they were skipped, ERROR when a posterior had to be thrown away (filter reset).
-  const std::uint64_t rejected = s.posterior_rejections - rejections_reported_;
-  const std::uint64_t fresh = total - bad_numbers_reported_;
-  if (rejected > 0) {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::ERROR, "%lu non-finite posteriors not published, filter reset",
-                    static_cast<unsigned long>(rejected));
-  } else if (fresh > 0) {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::WARN, "%lu bad numbers skipped since the last report (%lu in total)",
-                    static_cast<unsigned long>(fresh), static_cast<unsigned long>(total));
-  } else {
-    status.summaryf(diagnostic_msgs::DiagnosticStatus::OK, "none since the last report (%lu in total)",
-                    static_cast<unsigned long>(total));
-  }
-  bad_numbers_reported_ = total;
-  rejections_reported_ = s.posterior_rejections;
-  status.add("non-finite audio chunks", s.nonfinite_chunks);
-  status.add("non-finite audio samples", s.nonfinite_samples);
-  status.add("windows with non-finite samples", s.nonfinite_windows);
-  status.add("silent windows", s.silent_windows);
-  status.add("non-finite poses or neck positions", s.nonfinite_inputs);
-  status.add("posteriors rejected", s.posterior_rejections);
-  status.add("filter: invalid likelihood points", s.filter.invalid_likelihood_points);
-  status.add("filter: rejected components", s.filter.rejected_components);
-  status.add("filter: rejected motions", s.filter.rejected_motions);
-  status.add("filter: failed innovations", s.filter.failed_innovations);
-  status.add("filter: failed downdates", s.filter.failed_downdates);
-  status.add("filter: dropped hypotheses", s.filter.dropped_hypotheses);
-  status.add("filter: skipped updates", s.filter.skipped_updates);
-  status.add("filter: resets", s.filter.resets);
 }
 
 }  // namespace binloc_core

@@ -23,12 +23,13 @@
 #include <deque>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "binloc/component/component.h"
+#include "binloc/component/diagnostics.h"
+#include "binloc/component/goal_book.h"
 #include "port_messages.h"
 #include "rolling_percentiles.h"
 
@@ -64,11 +65,8 @@ class BinlocNodelet : public nodelet::Nodelet {
   void finishGoal(const binloc::component::ActivityEvent& event);
   void publishNeckLcm();
 
-  // diagnostics
-  void diagnoseTask(diagnostic_updater::DiagnosticStatusWrapper& status, std::size_t task);
-  void diagnoseInputs(diagnostic_updater::DiagnosticStatusWrapper& status);
+  // diagnostics (the others are the component's policy, diagnostics.h)
   void diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status);
-  void diagnoseBadNumbers(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::unique_ptr<binloc::component::Component> component_;
   Frames frames_;
@@ -85,10 +83,9 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   double last_pose_stamp_ = 0.0;
 
-  // goals: instance id -> handle (goal callbacks and the publisher thread)
+  // goals (goal callbacks and the publisher thread; the mutex spans localize() and accept())
   std::mutex goals_mutex_;
-  std::map<std::uint32_t, Server::GoalHandle> goals_;
-  std::map<std::uint32_t, std::string> cancel_reasons_;
+  binloc::component::GoalBook<Server::GoalHandle> goals_;
 
   // neck input (joint_states and the drive's diagnostics)
   std::string neck_joint_, neck_diagnostic_;
@@ -106,7 +103,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::atomic<bool> running_{false};
   std::deque<binloc::Pose2> head_path_;
   binloc::component::StatePort last_state_;
-  std::uint64_t bad_numbers_reported_ = 0, rejections_reported_ = 0;  // at the last diagnostics report
+  binloc::component::BadNumberReport bad_numbers_;
   RollingPercentiles posterior_latency_{1200}, command_latency_{600};
   std::ofstream timing_log_;
 };

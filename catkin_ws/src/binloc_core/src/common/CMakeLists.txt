@@ -1,10 +1,11 @@
 # common: angles, planar rigid motions and Gaussian mixtures shared by every stage.
-add_library(binloc_common gaussian_mixture.cpp)
+add_library(binloc_common gaussian_mixture.cpp param_table.cpp)
 target_link_libraries(binloc_common PUBLIC Eigen3::Eigen)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_common
     ${PROJECT_SOURCE_DIR}/test/common/test_angles.cpp
-    ${PROJECT_SOURCE_DIR}/test/common/test_gaussian_mixture.cpp)
+    ${PROJECT_SOURCE_DIR}/test/common/test_gaussian_mixture.cpp
+    ${PROJECT_SOURCE_DIR}/test/common/test_param_table.cpp)
   target_link_libraries(test_common binloc_common gtest_main)
 endif()

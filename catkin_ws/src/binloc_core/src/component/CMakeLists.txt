@@ -6,7 +6,10 @@ add_library(binloc_component
   attributes.cpp
   audio_input.cpp
   component.cpp
+  component_options.cpp
+  diagnostics.cpp
   exception.cpp
+  goal_book.cpp
   maths_pipeline.cpp
   periodic.cpp
   ports.cpp
@@ -24,7 +27,10 @@ if(CATKIN_ENABLE_TESTING)
     ${component_test_dir}/test_pose_history.cpp
     ${component_test_dir}/test_periodic.cpp
     ${component_test_dir}/test_component.cpp
-    ${component_test_dir}/test_bad_numbers.cpp)
+    ${component_test_dir}/test_bad_numbers.cpp
+    ${component_test_dir}/test_component_options.cpp
+    ${component_test_dir}/test_diagnostics.cpp
+    ${component_test_dir}/test_goal_book.cpp)
   target_link_libraries(test_component binloc_component gtest_main)
   # Its own binary: it replaces malloc and the global operator new to count allocations.
   catkin_add_gtest(test_component_no_alloc ${component_test_dir}/test_no_alloc.cpp)

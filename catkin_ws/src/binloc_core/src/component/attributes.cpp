@@ -1,7 +1,6 @@
 #include "binloc/component/attributes.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace binloc {
 namespace component {
@@ -14,49 +13,39 @@ std::string joined(const std::vector<std::string>& names) {
 }
 }  // namespace
 
-std::string validate(const Attributes& a, const std::vector<std::string>& strategies) {
-  std::ostringstream bad;
-  auto refuse = [&bad](const std::string& text) { bad << (bad.tellp() > 0 ? "; " : "") << text; };
-  bool known = false;
-  for (const std::string& s : strategies) known = known || s == a.strategy;
-  if (!known) refuse(std::string("strategy '") + a.strategy + "' is unknown (known: " + joined(strategies) + ")");
-  if (!(a.no_audio_timeout > 0.0 && a.no_audio_timeout <= 10.0))
-    refuse("no_audio_timeout must be in (0, 10] s (got " + std::to_string(a.no_audio_timeout) + ")");
-  if (!(a.tf_tolerance >= 0.0 && a.tf_tolerance <= 5.0))
-    refuse("tf_tolerance must be in [0, 5] s (got " + std::to_string(a.tf_tolerance) + ")");
-  if (!(a.phase_margin >= 0.0 && a.phase_margin <= 0.02))
-    refuse("phase_margin must be in [0, 0.02] s (got " + std::to_string(a.phase_margin) + ")");
-  if (!(a.late_chunk_grace >= 0.0 && a.late_chunk_grace <= 0.02))
-    refuse("late_chunk_grace must be in [0, 0.02] s (got " + std::to_string(a.late_chunk_grace) + ")");
-  return bad.str().empty() ? "" : "e_bad_param: " + bad.str();
+const ParamTable<Attributes>& Attributes::table() {
+  using A = Attributes;
+  static const ParamTable<A> t =
+      ParamTable<A>("")
+          .real("no_audio_timeout", &A::no_audio_timeout, openClosed(0.0, 10.0), "s",
+                "time without audio before e_no_audio")
+          .real("tf_tolerance", &A::tf_tolerance, closed(0.0, 5.0), "s",
+                "time a head pose may be held beyond the newest tf sample")
+          .boolean("phase_lock", &A::phase_lock, "align the filter releases to the audio chunk arrivals")
+          .real("phase_margin", &A::phase_margin, closed(0.0, 0.02), "s",
+                "time between a chunk's arrival and the filter release")
+          .real("late_chunk_grace", &A::late_chunk_grace, closed(0.0, 0.02), "s",
+                "longest wait of the phase-locked filter for an overdue chunk");
+  return t;
 }
 
-std::vector<std::string> numericAttributeNames() {
-  return {"no_audio_timeout", "tf_tolerance", "phase_lock", "phase_margin", "late_chunk_grace"};
+std::string validate(const Attributes& a, const std::vector<std::string>& strategies) {
+  std::vector<std::string> bad;
+  bool known = false;
+  for (const std::string& s : strategies) known = known || s == a.strategy;
+  if (!known) bad.push_back(std::string("strategy '") + a.strategy + "' is unknown (known: " + joined(strategies) + ")");
+  for (std::string& p : Attributes::table().problems(a)) bad.push_back(std::move(p));
+  return bad.empty() ? "" : "e_bad_param: " + joinProblems(bad);
 }
 
 bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string& error) {
-  if (name == "no_audio_timeout") {
-    a.no_audio_timeout = value;
-  } else if (name == "tf_tolerance") {
-    a.tf_tolerance = value;
-  } else if (name == "phase_lock") {
-    if (value != 0.0 && value != 1.0) {
-      error = "e_bad_param: phase_lock must be 0 or 1 (got " + std::to_string(value) + ")";
-      return false;
-    }
-    a.phase_lock = value == 1.0;
-  } else if (name == "phase_margin") {
-    a.phase_margin = value;
-  } else if (name == "late_chunk_grace") {
-    a.late_chunk_grace = value;
-  } else {
-    std::string known;
-    for (const std::string& n : numericAttributeNames()) known += (known.empty() ? "" : ", ") + n;
-    error = "e_bad_param: unknown attribute '" + name + "' (known: " + known + ")";
+  if (!Attributes::table().find(name)) {
+    error = "e_bad_param: unknown attribute '" + name + "' (known: " + joined(Attributes::table().names()) + ")";
     return false;
   }
-  return true;
+  if (Attributes::table().set(a, name, value, error)) return true;
+  error = "e_bad_param: " + error;
+  return false;
 }
 
 bool setStrategyName(Attributes& a, const std::string& name, std::string& error) {

@@ -1,8 +1,8 @@
 # control: stage 3, the information-based motion controller (seed paper section 3) and the
 # command shaping (limits, keep-out, neck/base split).
 add_library(binloc_control itd_model.cpp predicted_variance.cpp command_shaping.cpp controller_params.cpp
-  horizon_planner.cpp controller.cpp controller_params_yaml.cpp)
-target_link_libraries(binloc_control PUBLIC binloc_common binloc_filter binloc_io Eigen3::Eigen)
+  horizon_planner.cpp controller.cpp)
+target_link_libraries(binloc_control PUBLIC binloc_common binloc_filter Eigen3::Eigen)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_control
@@ -11,7 +11,7 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_SOURCE_DIR}/test/control/test_command_shaping.cpp
     ${PROJECT_SOURCE_DIR}/test/control/test_controller.cpp
     ${PROJECT_SOURCE_DIR}/test/control/test_controller_params_yaml.cpp)
-  target_link_libraries(test_control binloc_control binloc_hrtf gtest_main)
+  target_link_libraries(test_control binloc_control binloc_hrtf binloc_io gtest_main)
   # Its own binary: it replaces the global operator new to count allocations.
   catkin_add_gtest(test_control_no_alloc ${PROJECT_SOURCE_DIR}/test/control/test_no_alloc.cpp)
   target_link_libraries(test_control_no_alloc binloc_control gtest_main)

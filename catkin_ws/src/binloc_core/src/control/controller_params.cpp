@@ -1,6 +1,5 @@
 #include "binloc/control/controller_params.h"
 
-#include <sstream>
 #include <stdexcept>
 
 #include "binloc/control/horizon_planner.h"
@@ -39,51 +38,68 @@ BaseKind parseBaseKind(const std::string& name) {
   throw std::invalid_argument("unknown base kind '" + name + "' (expected holonomic or differential)");
 }
 
-std::string ControllerParams::validate() const {
-  std::ostringstream bad;
-  auto positive = [&](const char* name, double v) {
-    if (!(v > 0.0)) bad << " " << name << "=" << v << " (must be > 0)";
-  };
-  auto nonNegative = [&](const char* name, double v) {
-    if (!(v >= 0.0)) bad << " " << name << "=" << v << " (must be >= 0)";
-  };
-  try {
-    parseStrategy(strategy);
-  } catch (const std::invalid_argument& e) {
-    bad << " " << e.what();
-  }
-  if (!(period > 0.0 && period <= 1.0)) bad << " period=" << period << " (expected 0..1 s)";
-  positive("limits.max_linear_speed", limits.max_linear_speed);
-  positive("limits.max_linear_accel", limits.max_linear_accel);
-  positive("limits.max_yaw_rate", limits.max_yaw_rate);
-  positive("limits.max_yaw_accel", limits.max_yaw_accel);
-  positive("limits.max_base_yaw_rate", limits.max_base_yaw_rate);
-  positive("limits.max_neck_speed", limits.max_neck_speed);
-  nonNegative("limits.neck_centering_gain", limits.neck_centering_gain);
-  if (!(limits.neck_min < 0.0 && limits.neck_max > 0.0))
-    bad << " limits.neck_min=" << limits.neck_min << " limits.neck_max=" << limits.neck_max
-        << " (need neck_min < 0 < neck_max)";
-  const std::string itd_err = itd.validate();
-  if (!itd_err.empty()) bad << " " << itd_err;
-  positive("itd_noise_std", itd_noise_std);
-  if (!(ukf_alpha > 0.0 && ukf_alpha <= 1.0)) bad << " ukf_alpha=" << ukf_alpha << " (expected 0..1)";
-  if (!(2.0 + ukf_kappa > 0.0)) bad << " ukf_kappa=" << ukf_kappa << " (need n + kappa > 0, n = 2)";
-  nonNegative("keep_out_radius", keep_out_radius);
-  if (!(keep_out_min_weight >= 0.0 && keep_out_min_weight < 1.0))
-    bad << " keep_out_min_weight=" << keep_out_min_weight << " (expected 0..1)";
-  nonNegative("circular_facing_gain", circular_facing_gain);
-  if (!(horizon_steps >= 1 && horizon_steps <= HorizonPlanner::kMaxSteps))
-    bad << " horizon_steps=" << horizon_steps << " (expected 1.." << HorizonPlanner::kMaxSteps << ")";
-  if (!(horizon_segments >= 1 && horizon_segments <= HorizonPlanner::kMaxSegments))
-    bad << " horizon_segments=" << horizon_segments << " (expected 1.." << HorizonPlanner::kMaxSegments << ")";
-  if (!(horizon_max_hypotheses >= 1 && horizon_max_hypotheses <= HorizonPlanner::kMaxHypotheses))
-    bad << " horizon_max_hypotheses=" << horizon_max_hypotheses << " (expected 1.." << HorizonPlanner::kMaxHypotheses
-        << ")";
-  if (!(horizon_refine_iterations >= 0 && horizon_refine_iterations <= 10))
-    bad << " horizon_refine_iterations=" << horizon_refine_iterations << " (expected 0..10)";
-  positive("measurements_per_step", measurements_per_step);
-  const std::string s = bad.str();
-  return s.empty() ? s : "controller parameters:" + s;
+const ParamTable<MotionLimits>& MotionLimits::table() {
+  using P = MotionLimits;
+  static const ParamTable<P> t =
+      ParamTable<P>("limits")
+          .real("max_linear_speed", &P::max_linear_speed, above(0.0), "m/s", "norm of the head's translational velocity")
+          .real("max_linear_accel", &P::max_linear_accel, above(0.0), "m/s^2", "head translational acceleration")
+          .real("max_yaw_rate", &P::max_yaw_rate, above(0.0), "rad/s", "head (neck + base) yaw rate")
+          .real("max_yaw_accel", &P::max_yaw_accel, above(0.0), "rad/s^2", "head yaw acceleration")
+          .real("max_base_yaw_rate", &P::max_base_yaw_rate, above(0.0), "rad/s", "base yaw rate")
+          .real("neck_min", &P::neck_min, below(0.0), "rad", "neck joint's lower limit")
+          .real("neck_max", &P::neck_max, above(0.0), "rad", "neck joint's upper limit")
+          .real("max_neck_speed", &P::max_neck_speed, above(0.0), "rad/s", "neck joint speed")
+          .real("neck_centering_gain", &P::neck_centering_gain, atLeast(0.0), "1/s",
+                "rate at which the base brings the neck back to 0");
+  return t;
 }
+
+const ParamTable<ControllerParams>& ControllerParams::table() {
+  using P = ControllerParams;
+  static const ParamTable<P> t =
+      ParamTable<P>("controller")
+          .text("strategy", &P::strategy, "static, rotation, circular, info_gradient or info_horizon")
+          .real("period", &P::period, openClosed(0.0, 1.0), "s", "control period")
+          .choice("base", &P::base, {{"holonomic", BaseKind::Holonomic}, {"differential", BaseKind::Differential}},
+                  "kind of mobile base")
+          .nest("limits", &P::limits, MotionLimits::table())
+          .boolean("use_most_probable", &P::use_most_probable,
+                   "belief of the strategies: the most probable hypothesis instead of the moment-matched Gaussian")
+          .nest("itd", &P::itd, ItdModelParams::table())
+          .real("itd_noise_std", &P::itd_noise_std, above(0.0), "s", "exploration measurement noise")
+          .real("ukf_alpha", &P::ukf_alpha, openClosed(0.0, 1.0), "", "unscented transform spread")
+          .real("ukf_beta", &P::ukf_beta, anyFinite(), "", "unscented transform prior knowledge")
+          .real("ukf_kappa", &P::ukf_kappa, above(-2.0), "", "unscented transform scaling (n + kappa > 0, n = 2)")
+          .real("keep_out_radius", &P::keep_out_radius, atLeast(0.0), "m",
+                "the head keeps this far from every heavy hypothesis")
+          .real("keep_out_min_weight", &P::keep_out_min_weight, closedOpen(0.0, 1.0), "",
+                "hypotheses lighter than this do not keep the head out")
+          .real("rotation_rate", &P::rotation_rate, anyFinite(), "rad/s", "strategy rotation")
+          .real("circular_speed", &P::circular_speed, anyFinite(), "m/s", "strategy circular, tangential")
+          .real("circular_facing_gain", &P::circular_facing_gain, atLeast(0.0), "1/s",
+                "strategy circular: turns the head towards the estimate")
+          .integer("horizon_steps", &P::horizon_steps, closed(1, HorizonPlanner::kMaxSteps), "",
+                   "info_horizon: control periods looked ahead")
+          .integer("horizon_segments", &P::horizon_segments, closed(1, HorizonPlanner::kMaxSegments), "",
+                   "info_horizon: constant-velocity pieces of the plan")
+          .integer("horizon_max_hypotheses", &P::horizon_max_hypotheses, closed(1, HorizonPlanner::kMaxHypotheses), "",
+                   "info_horizon: heaviest hypotheses simulated")
+          .integer("horizon_refine_iterations", &P::horizon_refine_iterations, closed(0, 10), "",
+                   "info_horizon: coordinate-descent sweeps after the grid search")
+          .real("measurements_per_step", &P::measurements_per_step, above(0.0), "",
+                "filter updates per control period")
+          .check([](const P& p) {
+            try {
+              parseStrategy(p.strategy);
+              return std::string();
+            } catch (const std::invalid_argument& e) {
+              return std::string(e.what());
+            }
+          });
+  return t;
+}
+
+std::string ControllerParams::validate() const { return table().validate(*this); }
 
 }  // namespace binloc

@@ -1,22 +1,23 @@
 #include "binloc/control/itd_model.h"
 
-#include <sstream>
 #include <stdexcept>
 
 namespace binloc {
 
-std::string ItdModelParams::validate() const {
-  std::ostringstream bad;
-  if (!(head_radius > 0.02 && head_radius < 0.3)) bad << " head_radius=" << head_radius << " (expected 0.02..0.3 m)";
-  if (!(speed_of_sound > 100.0 && speed_of_sound < 2000.0))
-    bad << " speed_of_sound=" << speed_of_sound << " (expected 100..2000 m/s)";
-  if (!(frequency_factor >= 1.0 && frequency_factor <= 1.5))
-    bad << " frequency_factor=" << frequency_factor << " (expected 1..1.5: Woodworth to Kuhn's low-frequency limit)";
-  if (!(two_path_length >= 0.0 && two_path_length < 1.0))
-    bad << " two_path_length=" << two_path_length << " (expected 0..1 m)";
-  const std::string s = bad.str();
-  return s.empty() ? s : "itd model:" + s;
+const ParamTable<ItdModelParams>& ItdModelParams::table() {
+  using P = ItdModelParams;
+  static const ParamTable<P> t =
+      ParamTable<P>("itd")
+          .real("head_radius", &P::head_radius, open(0.02, 0.3), "m", "effective radius of the Woodworth sphere")
+          .real("speed_of_sound", &P::speed_of_sound, open(100.0, 2000.0), "m/s", "speed of sound")
+          .real("frequency_factor", &P::frequency_factor, closed(1.0, 1.5), "",
+                "band ITD over high-frequency ITD: 1 (Woodworth) to 1.5 (Kuhn's low-frequency limit)")
+          .real("two_path_length", &P::two_path_length, closedOpen(0.0, 1.0), "m",
+                "decay length of the longer path's weight; 0 keeps only the shorter path");
+  return t;
 }
+
+std::string ItdModelParams::validate() const { return table().validate(*this); }
 
 ItdModel::ItdModel(const ItdModelParams& params) : params_(params) {
   const std::string err = params.validate();

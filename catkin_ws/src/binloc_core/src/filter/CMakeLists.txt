@@ -1,7 +1,7 @@
 # filter: stage 2, the Gaussian-mixture square-root UKF over the head-to-source position.
-# The filter's maths depends on common only; binloc_io provides the YAML parameter reading.
-add_library(binloc_filter filter_params.cpp filter_params_yaml.cpp likelihood_mixture.cpp sqrt_ukf.cpp gm_sr_ukf.cpp)
-target_link_libraries(binloc_filter PUBLIC binloc_common Eigen3::Eigen PRIVATE binloc_io)
+# The filter depends on common only (its parameter table too; binloc_io reads it from YAML).
+add_library(binloc_filter filter_params.cpp likelihood_mixture.cpp sqrt_ukf.cpp gm_sr_ukf.cpp)
+target_link_libraries(binloc_filter PUBLIC binloc_common Eigen3::Eigen)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_filter

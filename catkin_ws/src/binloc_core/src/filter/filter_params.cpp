@@ -1,29 +1,42 @@
 #include "binloc/filter/filter_params.h"
 
-#include <sstream>
-
 namespace binloc {
 
-std::string FilterParams::validate() const {
-  std::ostringstream e;
-  if (!(odometry_translation_variance >= 0.0)) e << "odometry_translation_variance must be >= 0; ";
-  if (!(odometry_rotation_variance >= 0.0)) e << "odometry_rotation_variance must be >= 0; ";
-  if (!(source_motion_density >= 0.0)) e << "source_motion_density must be >= 0; ";
-  if (!(range_min > 0.0 && range_max > range_min)) e << "ranges need 0 < range_min < range_max; ";
-  if (range_count < 2) e << "range_count must be >= 2; ";
-  if (!(initial_radial_sigma_per_spacing > 0.0)) e << "initial_radial_sigma_per_spacing must be > 0; ";
-  if (!(prune_weight >= 0.0 && prune_weight < 1.0)) e << "prune_weight must be in [0, 1); ";
-  if (max_hypotheses < 1) e << "max_hypotheses must be >= 1; ";
-  if (!(merge_distance >= 0.0)) e << "merge_distance must be >= 0; ";
-  if (!(outlier_gate_sigma > 0.0)) e << "outlier_gate_sigma must be > 0; ";
-  if (reinit_after_outliers < 1) e << "reinit_after_outliers must be >= 1; ";
-  if (!(ukf_alpha > 0.0)) e << "ukf_alpha must be > 0; ";
-  if (!(ukf_alpha * ukf_alpha * (2.0 + ukf_kappa) > 0.0)) e << "ukf_kappa must be > -2 (n + lambda > 0); ";
-  const std::string l = likelihood.validate();
-  if (!l.empty()) e << l << "; ";
-  std::string s = e.str();
-  if (!s.empty()) s.resize(s.size() - 2);  // drop the trailing "; "
-  return s;
+const ParamTable<FilterParams>& FilterParams::table() {
+  using P = FilterParams;
+  static const ParamTable<P> t =
+      ParamTable<P>("filter")
+          .real("odometry_translation_variance", &P::odometry_translation_variance, atLeast(0.0), "m^2/m",
+                "odometry error variance per metre travelled")
+          .real("odometry_rotation_variance", &P::odometry_rotation_variance, atLeast(0.0), "rad^2/rad",
+                "odometry error variance per radian turned")
+          .real("source_motion_density", &P::source_motion_density, atLeast(0.0), "m^2/s",
+                "random-walk source motion (0: a static source)")
+          .real("range_min", &P::range_min, above(0.0), "m", "nearest initial hypothesis")
+          .real("range_max", &P::range_max, above(0.0), "m", "farthest initial hypothesis")
+          .integer("range_count", &P::range_count, atLeast(2), "", "initial hypotheses per likelihood peak")
+          .real("initial_radial_sigma_per_spacing", &P::initial_radial_sigma_per_spacing, above(0.0), "",
+                "radial sigma of an initial hypothesis, per gap between neighbouring ranges")
+          .real("prune_weight", &P::prune_weight, closedOpen(0.0, 1.0), "", "lighter hypotheses are dropped")
+          .integer("max_hypotheses", &P::max_hypotheses, atLeast(1), "", "the heaviest are kept")
+          .real("merge_distance", &P::merge_distance, atLeast(0.0), "",
+                "Mahalanobis distance under which a hypothesis joins a heavier one")
+          .real("outlier_gate_sigma", &P::outlier_gate_sigma, above(0.0), "",
+                "innovation sigmas beyond which a window is an outlier")
+          .integer("reinit_after_outliers", &P::reinit_after_outliers, atLeast(1), "",
+                   "outliers in a row after which the filter starts over")
+          .real("ukf_alpha", &P::ukf_alpha, above(0.0), "", "unscented transform spread")
+          .real("ukf_beta", &P::ukf_beta, anyFinite(), "", "unscented transform prior knowledge")
+          .real("ukf_kappa", &P::ukf_kappa, above(-2.0), "", "unscented transform scaling (n + kappa > 0, n = 2)")
+          .nest("likelihood_mixture", &P::likelihood, LikelihoodMixtureParams::table())
+          .check([](const P& p) {
+            return p.range_max > p.range_min ? std::string()
+                                             : "need range_min < range_max: lower range_min below " +
+                                                   formatNumber(p.range_max) + " m";
+          });
+  return t;
 }
+
+std::string FilterParams::validate() const { return table().validate(*this); }
 
 }  // namespace binloc

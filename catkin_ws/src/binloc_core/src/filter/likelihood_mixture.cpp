@@ -15,19 +15,28 @@ bool LikelihoodMixture::add(const LikelihoodComponent& c) {
   return true;
 }
 
-std::string LikelihoodMixtureParams::validate() const {
-  std::ostringstream e;
-  if (max_components < 1 || max_components > LikelihoodMixture::kCapacity)
-    e << "likelihood max_components must be in [1, " << LikelihoodMixture::kCapacity << "]; ";
-  if (!(temperature > 0.0)) e << "likelihood temperature must be > 0; ";
-  if (!(min_sigma > 0.0) || !(max_sigma >= min_sigma)) e << "likelihood sigmas need 0 < min_sigma <= max_sigma; ";
-  if (!(min_relative_mass >= 0.0 && min_relative_mass < 1.0)) e << "likelihood min_relative_mass must be in [0, 1); ";
-  if (!(pinna_trust >= 0.0 && pinna_trust <= 1.0)) e << "likelihood pinna_trust must be in [0, 1]; ";
-  if (!(mirror_tolerance >= 0.0 && mirror_tolerance < 0.5 * kPi)) e << "likelihood mirror_tolerance must be in [0, pi/2); ";
-  std::string s = e.str();
-  if (!s.empty()) s.resize(s.size() - 2);  // drop the trailing "; "
-  return s;
+const ParamTable<LikelihoodMixtureParams>& LikelihoodMixtureParams::table() {
+  using P = LikelihoodMixtureParams;
+  static const ParamTable<P> t =
+      ParamTable<P>("likelihood_mixture")
+          .integer("max_components", &P::max_components, closed(1, LikelihoodMixture::kCapacity), "",
+                   "likelihood peaks kept as mixture components")
+          .real("temperature", &P::temperature, above(0.0), "", "the log-likelihood is divided by this before fitting")
+          .real("min_sigma", &P::min_sigma, above(0.0), "rad", "width floor of a component")
+          .real("max_sigma", &P::max_sigma, above(0.0), "rad", "wider peaks are clamped to this")
+          .real("min_relative_mass", &P::min_relative_mass, closedOpen(0.0, 1.0), "",
+                "peaks lighter than this times the largest are dropped")
+          .real("pinna_trust", &P::pinna_trust, closed(0.0, 1.0), "",
+                "share of the likelihood's front/back contrast the filter believes")
+          .real("mirror_tolerance", &P::mirror_tolerance, closedOpen(0.0, 0.5 * kPi), "rad",
+                "a peak this close to another's mirror is its mirror-side peak")
+          .check([](const P& p) {
+            return p.max_sigma >= p.min_sigma ? std::string() : "need min_sigma <= max_sigma: raise max_sigma";
+          });
+  return t;
 }
+
+std::string LikelihoodMixtureParams::validate() const { return table().validate(*this); }
 
 namespace {
 

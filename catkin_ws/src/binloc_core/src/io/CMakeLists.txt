@@ -1,16 +1,23 @@
-# io: WAV files (libsndfile), resampling (libsamplerate), typed YAML parameter reading (yaml-cpp).
+# io: WAV files (libsndfile), resampling (libsamplerate), typed YAML parameter reading (yaml-cpp):
+# any settings struct's parameter table, and binloc's parameter file of the stages' settings.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SNDFILE REQUIRED IMPORTED_TARGET sndfile)
 pkg_check_modules(SAMPLERATE REQUIRED IMPORTED_TARGET samplerate)
 find_package(yaml-cpp REQUIRED)
 
 add_library(binloc_io wav.cpp resample.cpp yaml_params.cpp)
-target_link_libraries(binloc_io PUBLIC PkgConfig::SNDFILE PkgConfig::SAMPLERATE yaml-cpp)
+target_link_libraries(binloc_io PUBLIC PkgConfig::SNDFILE PkgConfig::SAMPLERATE yaml-cpp binloc_common)
+# The parameter file needs the stages' tables: a library of its own, so that binloc_io (WAV,
+# which the renderer uses) stays below the stages.
+add_library(binloc_io_params pipeline_params.cpp)
+target_link_libraries(binloc_io_params PUBLIC binloc_io binloc_likelihood binloc_filter binloc_control)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_io
     ${PROJECT_SOURCE_DIR}/test/io/test_wav.cpp
     ${PROJECT_SOURCE_DIR}/test/io/test_resample.cpp
-    ${PROJECT_SOURCE_DIR}/test/io/test_yaml_params.cpp)
-  target_link_libraries(test_io binloc_io gtest_main)
+    ${PROJECT_SOURCE_DIR}/test/io/test_yaml_params.cpp
+    ${PROJECT_SOURCE_DIR}/test/io/test_param_tables.cpp
+    ${PROJECT_SOURCE_DIR}/test/io/test_pipeline_params.cpp)
+  target_link_libraries(test_io binloc_io_params gtest_main)
 endif()

@@ -1,5 +1,6 @@
 #include "binloc/io/yaml_params.h"
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -16,19 +17,75 @@ YAML::Node loadYamlFile(const std::string& path) {
 
 void rejectUnknownKeys(const YAML::Node& node, const std::string& section,
                        std::initializer_list<const char*> allowed) {
-  if (!node) return;
-  if (!node.IsMap()) throw std::runtime_error("parameter section '" + section + "' must be a map");
-  for (const auto& entry : node) {
+  rejectUnknownKeys(node, section, std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+YAML::Node findKey(const YAML::Node& section, const std::string& name) {
+  if (!section.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+  const std::size_t dot = name.find('.');
+  const YAML::Node next = section[name.substr(0, dot)];  // const: looks up without inserting
+  if (!next || dot == std::string::npos) return next;
+  return findKey(next, name.substr(dot + 1));
+}
+
+void rejectUnknownKeys(const YAML::Node& section, const std::string& where, const std::vector<std::string>& names) {
+  if (!section || section.IsNull()) return;
+  if (!section.IsMap()) throw std::runtime_error("parameter section '" + where + "' must be a map");
+  for (const auto& entry : section) {
     const std::string key = entry.first.as<std::string>();
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (!known) {
-      std::string list;
-      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      throw std::runtime_error("parameter section '" + section + "': unknown key '" + key +
-                               "' (known: " + list + ")");
+    std::vector<std::string> below;  // the names under "key." when key is a nested table
+    bool leaf = false;
+    for (const std::string& n : names) {
+      if (n == key) leaf = true;
+      if (n.size() > key.size() && n.compare(0, key.size() + 1, key + ".") == 0) below.push_back(n.substr(key.size() + 1));
     }
+    if (leaf) continue;
+    if (below.empty()) {
+      std::vector<std::string> known;  // the keys of this level, each once
+      for (const std::string& n : names) {
+        const std::string k = n.substr(0, n.find('.'));
+        if (std::find(known.begin(), known.end(), k) == known.end()) known.push_back(k);
+      }
+      std::string list;
+      for (const std::string& k : known) list += (list.empty() ? "" : ", ") + k;
+      throw std::runtime_error("parameter section '" + where + "': unknown key '" + key + "' (known: " + list + ")");
+    }
+    rejectUnknownKeys(entry.second, where.empty() ? key : where + "." + key, below);
   }
+}
+
+double readNumber(const YAML::Node& value, const std::string& key, ParamKind kind, const Bounds& bounds,
+                  const std::string& unit, const std::vector<std::string>& choices) {
+  const std::string shown = value.IsScalar() ? value.Scalar() : std::string("<non-scalar>");
+  try {
+    switch (kind) {
+      case ParamKind::real:
+        return value.as<double>();
+      case ParamKind::integer:
+        return static_cast<double>(value.as<long long>());
+      case ParamKind::boolean:
+        return value.as<bool>() ? 1.0 : 0.0;
+      case ParamKind::choice: {
+        const std::string name = value.as<std::string>();
+        for (std::size_t i = 0; i < choices.size(); ++i)
+          if (choices[i] == name) return static_cast<double>(i);
+        std::string list;
+        for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+        throw std::runtime_error("parameter '" + key + "': '" + name + "' is not one of: " + list);
+      }
+      case ParamKind::text:
+        break;
+    }
+  } catch (const YAML::Exception&) {
+  }
+  const bool ranged = kind == ParamKind::real || kind == ParamKind::integer;
+  throw std::runtime_error("parameter '" + key + "': cannot read '" + shown + "' as " + paramKindName(kind) +
+                           (ranged ? " (expected " + bounds.text(unit) + ")" : std::string()));
+}
+
+std::string readText(const YAML::Node& value, const std::string& key) {
+  if (!value.IsScalar()) throw std::runtime_error("parameter '" + key + "': expected a string, got a map or a list");
+  return value.Scalar();
 }
 
 }  // namespace binloc

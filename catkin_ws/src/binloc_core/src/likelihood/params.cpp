@@ -1,49 +1,43 @@
 #include "binloc/likelihood/params.h"
 
-#include <cmath>
-#include <stdexcept>
-
-#include "binloc/io/yaml_params.h"
-
 namespace binloc {
 
-std::string LikelihoodParams::validate() const {
-  if (!(window_s > 0.0)) return "window_s must be positive";
-  if (frame_length < 16) return "frame_length must be at least 16 samples";
-  if (hop == 0 || hop > frame_length) return "hop must be in [1, frame_length]";
-  if (!(band_low_hz >= 0.0) || !(band_high_hz > band_low_hz)) return "need 0 <= band_low_hz < band_high_hz";
-  if (!(false_alarm_rate > 0.0 && false_alarm_rate < 1.0)) return "false_alarm_rate must be in (0, 1)";
-  if (!(noise_adaptation > 0.0 && noise_adaptation <= 1.0)) return "noise_adaptation must be in (0, 1]";
-  if (!std::isfinite(initial_noise_variance)) return "initial_noise_variance must be finite";
-  if (max_peaks < 1) return "max_peaks must be at least 1";
-  if (calibration_windows < 100) return "calibration_windows must be at least 100";
-  return "";
+const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
+  using P = LikelihoodParams;
+  static const ParamTable<P> t =
+      ParamTable<P>("likelihood")
+          .real("window_s", &P::window_s, above(0.0), "s", "analysis window: one likelihood per window")
+          .integer("frame_length", &P::frame_length, atLeast(16), "samples", "STFT frame length at the HRTF rate")
+          .integer("hop", &P::hop, atLeast(1), "samples", "STFT hop, at most frame_length")
+          .boolean("interaural_alignment", &P::interaural_alignment,
+                   "realign the ears' frames by a first-pass ITD before the final likelihood")
+          .choice("window", &P::window, {{"hann", StftWindow::Hann}, {"rectangular", StftWindow::Rectangular}},
+                  "STFT window")
+          .real("band_low_hz", &P::band_low_hz, atLeast(0.0), "Hz", "analysis band, lower edge")
+          .real("band_high_hz", &P::band_high_hz, above(0.0), "Hz", "analysis band, upper edge")
+          .real("false_alarm_rate", &P::false_alarm_rate, open(0.0, 1.0), "",
+                "probability that a noise-only window is declared active")
+          .real("noise_adaptation", &P::noise_adaptation, openClosed(0.0, 1.0), "",
+                "forgetting factor of the noise variance per inactive window")
+          .real("initial_noise_variance", &P::initial_noise_variance, anyFinite(), "",
+                "initial noise variance per ear (float samples squared); <= 0: estimated from the first window")
+          .integer("max_peaks", &P::max_peaks, atLeast(1), "", "likelihood peaks reported (front/back needs 2)")
+          .integer("calibration_windows", &P::calibration_windows, atLeast(100), "",
+                   "noise-only windows simulated to calibrate the detector's null law")
+          .integer("calibration_seed", &P::calibration_seed, anyFinite(), "", "seed of that calibration")
+          .check([](const P& p) {
+            return p.hop <= p.frame_length ? std::string()
+                                           : "hop (" + std::to_string(p.hop) + ") must be at most frame_length (" +
+                                                 std::to_string(p.frame_length) + ")";
+          })
+          .check([](const P& p) {
+            return p.band_high_hz > p.band_low_hz ? std::string()
+                                                  : "need band_low_hz < band_high_hz: raise band_high_hz above " +
+                                                        formatNumber(p.band_low_hz) + " Hz";
+          });
+  return t;
 }
 
-LikelihoodParams likelihoodParamsFromYaml(const YAML::Node& section, LikelihoodParams p) {
-  rejectUnknownKeys(section, "likelihood",
-                    {"window_s", "frame_length", "hop", "window", "band_low_hz", "band_high_hz",
-                     "false_alarm_rate", "noise_adaptation", "initial_noise_variance", "max_peaks", "calibration_windows", "calibration_seed", "interaural_alignment"});
-  readOptional(section, "window_s", p.window_s);
-  readOptional(section, "frame_length", p.frame_length);
-  readOptional(section, "hop", p.hop);
-  std::string window = p.window == StftWindow::Hann ? "hann" : "rectangular";
-  readOptional(section, "window", window);
-  if (window == "hann") p.window = StftWindow::Hann;
-  else if (window == "rectangular") p.window = StftWindow::Rectangular;
-  else throw std::runtime_error("parameter 'window': '" + window + "' is not hann or rectangular");
-  readOptional(section, "band_low_hz", p.band_low_hz);
-  readOptional(section, "band_high_hz", p.band_high_hz);
-  readOptional(section, "false_alarm_rate", p.false_alarm_rate);
-  readOptional(section, "noise_adaptation", p.noise_adaptation);
-  readOptional(section, "initial_noise_variance", p.initial_noise_variance);
-  readOptional(section, "max_peaks", p.max_peaks);
-  readOptional(section, "calibration_windows", p.calibration_windows);
-  readOptional(section, "calibration_seed", p.calibration_seed);
-  readOptional(section, "interaural_alignment", p.interaural_alignment);
-  const std::string problem = p.validate();
-  if (!problem.empty()) throw std::runtime_error("likelihood parameters: " + problem);
-  return p;
-}
+std::string LikelihoodParams::validate() const { return table().validate(*this); }
 
 }  // namespace binloc

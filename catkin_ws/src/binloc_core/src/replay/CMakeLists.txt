@@ -2,13 +2,13 @@
 # binloc_replay CLI (design.md section 6).
 add_library(binloc_replay trajectory.cpp offline_pipeline.cpp)
 target_link_libraries(binloc_replay PUBLIC binloc_filter binloc_likelihood binloc_hrtf binloc_common
-  binloc_control PRIVATE binloc_io)
+  binloc_control)
 
 # The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).
 add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
   ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording.cpp)
 target_include_directories(binloc_replay_cli PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(binloc_replay_cli binloc_replay binloc_io ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
+target_link_libraries(binloc_replay_cli binloc_replay binloc_io_params ${rosbag_LIBRARIES} ${tf2_LIBRARIES})
 add_dependencies(binloc_replay_cli ${catkin_EXPORTED_TARGETS})
 set_target_properties(binloc_replay_cli PROPERTIES OUTPUT_NAME binloc_replay
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)

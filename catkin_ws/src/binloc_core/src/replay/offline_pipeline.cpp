@@ -5,28 +5,9 @@
 #include <ostream>
 #include <stdexcept>
 
-#include "binloc/control/controller_params_yaml.h"
-#include "binloc/filter/filter_params_yaml.h"
-#include "binloc/io/yaml_params.h"
-
 namespace binloc {
 
 const char* const kEstimateCsvHeader = "t,x_head,y_head,cov_xx,cov_xy,cov_yy,entropy,hypotheses,x_world,y_world";
-
-PipelineParams pipelineParamsFromYaml(const std::string& path) {
-  const YAML::Node root = loadYamlFile(path);
-  PipelineParams p;
-  if (!root || root.IsNull()) return p;  // an empty file: all defaults
-  try {
-    rejectUnknownKeys(root, "top level", {"likelihood", "filter", "controller"});
-    p.likelihood = likelihoodParamsFromYaml(root["likelihood"]);
-    p.filter = filterParamsFromYaml(root["filter"]);
-    p.controller = controllerParamsFromYaml(root["controller"]);
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(path + ": " + e.what());
-  }
-  return p;
-}
 
 OfflinePipeline::OfflinePipeline(const HrtfSet& hrtf, const PipelineParams& params)
     : estimator_(hrtf, hrtf.sampleRate(), params.likelihood),

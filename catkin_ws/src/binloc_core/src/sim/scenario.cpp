@@ -4,8 +4,6 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "binloc/control/controller_params_yaml.h"
-#include "binloc/filter/filter_params_yaml.h"
 #include "binloc/io/yaml_params.h"
 
 namespace binloc {
@@ -123,14 +121,14 @@ Scenario parse(const YAML::Node& root, const std::filesystem::path& path) {
     s.initial_neck = deg2rad(neck);
   }
   if (has(root, "kinematics")) readKinematics(root["kinematics"], s.kinematics);
-  if (has(root, "likelihood")) s.likelihood = likelihoodParamsFromYaml(root["likelihood"], s.likelihood);
-  if (has(root, "filter")) s.filter = filterParamsFromYaml(root["filter"], s.filter);
+  if (has(root, "likelihood")) readParams(root["likelihood"], LikelihoodParams::table(), s.likelihood);
+  if (has(root, "filter")) readParams(root["filter"], FilterParams::table(), s.filter);
   // The robot's limits bind both the controller and the simulated drives: one top-level section.
   YAML::Node controller = has(root, "controller") ? YAML::Clone(root["controller"]) : YAML::Node(YAML::NodeType::Map);
   require(!has(controller, "limits"), "controller.limits: put the limits in the top-level 'limits' section");
   if (has(root, "limits")) controller["limits"] = root["limits"];
   controller["base"] = s.kinematics.differential ? "differential" : "holonomic";
-  s.controller = controllerParamsFromYaml(controller, s.controller);
+  readParams(controller, ControllerParams::table(), s.controller);
   require(s.initial_neck >= s.controller.limits.neck_min && s.initial_neck <= s.controller.limits.neck_max,
           "initial_pose.neck_deg is outside limits.neck_min..neck_max");
   return s;

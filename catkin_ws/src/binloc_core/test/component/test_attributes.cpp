@@ -40,3 +40,23 @@ TEST(Attributes, UnknownNamesAndNonBooleanFlagsAreRefused) {
   ASSERT_TRUE(setNumericAttribute(a, "phase_lock", 0.0, error));
   EXPECT_FALSE(a.phase_lock);
 }
+
+TEST(Attributes, TheSetParamNamesAreTheTableAndEachSetsItsOwnAttribute) {
+  // The names SetParam.srv and the nodelet's parameters document, with the member each sets.
+  const std::vector<std::pair<std::string, double Attributes::*>> reals = {{"no_audio_timeout", &Attributes::no_audio_timeout},
+                                                                         {"tf_tolerance", &Attributes::tf_tolerance},
+                                                                         {"phase_margin", &Attributes::phase_margin},
+                                                                         {"late_chunk_grace", &Attributes::late_chunk_grace}};
+  EXPECT_EQ(Attributes::table().names(),
+            (std::vector<std::string>{"no_audio_timeout", "tf_tolerance", "phase_lock", "phase_margin", "late_chunk_grace"}));
+  for (const auto& [name, member] : reals) {
+    Attributes a;
+    std::string error;
+    ASSERT_TRUE(setNumericAttribute(a, name, 0.0125, error)) << error;
+    EXPECT_EQ(a.*member, 0.0125) << name;
+    for (const auto& [other, other_member] : reals)
+      if (other != name) EXPECT_EQ(a.*other_member, Attributes().*other_member) << name << " changed " << other;
+    EXPECT_EQ(a.phase_lock, Attributes().phase_lock) << name;
+    EXPECT_EQ(validate(a, kStrategies), "") << name;
+  }
+}

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 
 #include "component_fixture.h"
 
@@ -66,8 +68,27 @@ TEST_F(ComponentTest, TheFilterIsGivenTheHeadMotionBetweenTheWindowTimes) {
     EXPECT_NEAR(script.motions[k].yaw, expected.yaw, 1e-9);
   }
   // Each window was the newest one: its first sample is index 50 k (encoded in the samples).
-  LikelihoodPort& lik = const_cast<LikelihoodPort&>(component->likelihoodPort().lastPublished());
-  EXPECT_EQ(lik.best_azimuth, 250.0f);
+  ASSERT_TRUE(component->likelihoodPort().fetch());
+  EXPECT_EQ(component->likelihoodPort().front().best_azimuth, 250.0f);
+}
+
+namespace {
+template <class R, class = void>
+struct CanPublish : std::false_type {};
+template <class R>
+struct CanPublish<R, std::void_t<decltype(std::declval<R&>().publish()), decltype(std::declval<R&>().back())>>
+    : std::true_type {};
+}  // namespace
+
+TEST_F(ComponentTest, ReadersOfThePortsCanOnlyFetchAndLook) {
+  static_assert(!CanPublish<PortReader<LikelihoodPort>>::value, "a reader must not write a port");
+  static_assert(CanPublish<LatestValue<LikelihoodPort>>::value, "the detector sees the writer's side");
+  static_assert(std::is_same<decltype(component->posteriorPort().front()), const PosteriorPort&>::value,
+                "front() is a read-only view");
+  EXPECT_FALSE(component->posteriorPort().fetch()) << "nothing published before the first cycle";
+  cycle();
+  EXPECT_TRUE(component->statePort().fetch());
+  EXPECT_FALSE(component->statePort().fetch()) << "taken once";
 }
 
 TEST_F(ComponentTest, StoppingTheAudioRaisesNoAudio) {

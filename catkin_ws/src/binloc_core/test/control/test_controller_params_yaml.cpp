@@ -3,9 +3,18 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "binloc/control/controller_params_yaml.h"
+#include "binloc/control/controller_params.h"
+#include "binloc/io/yaml_params.h"
 
 using namespace binloc;
+
+namespace {
+ControllerParams controllerParamsFromYaml(const YAML::Node& n) {
+  ControllerParams p;
+  readParams(n, ControllerParams::table(), p);
+  return p;
+}
+}  // namespace
 
 TEST(ControllerParamsYaml, ReadsNestedSectionsAndKeepsDefaults) {
   const YAML::Node n = YAML::Load(

@@ -2,9 +2,18 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "binloc/filter/filter_params_yaml.h"
+#include "binloc/filter/filter_params.h"
+#include "binloc/io/yaml_params.h"
 
 using namespace binloc;
+
+namespace {
+FilterParams filterParamsFromYaml(const YAML::Node& n) {
+  FilterParams p;
+  readParams(n, FilterParams::table(), p);
+  return p;
+}
+}  // namespace
 
 TEST(FilterParamsYaml, ReadsKeysAndKeepsDefaults) {
   const YAML::Node n = YAML::Load(

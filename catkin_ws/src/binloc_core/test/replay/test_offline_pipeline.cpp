@@ -1,7 +1,6 @@
 // OfflinePipeline: streaming, timing, output frames and rows, against a rendered recording.
 #include <gtest/gtest.h>
 
-#include <fstream>
 #include <random>
 #include <sstream>
 
@@ -113,26 +112,3 @@ TEST(OfflinePipeline, EstimateCsvRowsFollowTheHeader) {
   EXPECT_EQ(line.str(), "1.25,1.5,-0.5,0.04,0.01,0.09,0.3,3,2,4\n");
 }
 
-TEST(OfflinePipeline, ParamsFileSectionsAndErrors) {
-  const std::string path = ::testing::TempDir() + "replay_params.yaml";
-  std::ofstream(path) << "likelihood: {band_low_hz: 400}\nfilter: {max_hypotheses: 16, likelihood_mixture: {pinna_trust: 0.5}}\n"
-                          "controller: {rotation_rate: 0.3}\n";
-  const PipelineParams p = pipelineParamsFromYaml(path);
-  EXPECT_DOUBLE_EQ(p.likelihood.band_low_hz, 400.0);
-  EXPECT_EQ(p.filter.max_hypotheses, 16);
-  EXPECT_DOUBLE_EQ(p.filter.likelihood.pinna_trust, 0.5);
-  EXPECT_DOUBLE_EQ(p.controller.rotation_rate, 0.3);  // the robot's section: read and checked, unused offline
-  EXPECT_EQ(p.controller.strategy, ControllerParams().strategy);
-  const std::pair<const char*, const char*> misspelt[] = {{"filtre: {max_hypotheses: 16}\n", "filtre"},
-                                                          {"controller: {rotation_speed: 0.3}\n", "rotation_speed"}};
-  for (const auto& [bad, key] : misspelt) {
-    std::ofstream(path) << bad;
-    try {
-      pipelineParamsFromYaml(path);
-      FAIL() << "an unknown key must be refused: " << bad;
-    } catch (const std::runtime_error& e) {
-      EXPECT_NE(std::string(e.what()).find(std::string("'") + key + "'"), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    }
-  }
-}

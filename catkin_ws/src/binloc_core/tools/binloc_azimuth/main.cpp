@@ -61,7 +61,7 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
 
 int run(const Options& o) {
   binloc::LikelihoodParams params;
-  if (!o.params.empty()) params = binloc::likelihoodParamsFromYaml(binloc::loadYamlFile(o.params)["likelihood"]);
+  if (!o.params.empty()) binloc::readParams(binloc::loadYamlFile(o.params)["likelihood"], binloc::LikelihoodParams::table(), params);
   binloc::AudioBuffer audio = binloc::readWav(o.wav);
   if (audio.channels != 2)
     throw std::runtime_error(o.wav + ": need 2 channels (0 = left ear, 1 = right ear), file has " +

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "binloc/common/param_table.h"
 #include "binloc/component/ports.h"
 
 namespace binloc {
@@ -17,14 +18,16 @@ struct Attributes {
   bool phase_lock = true;          // align the filter releases to the audio chunk arrivals
   double phase_margin = 0.002;     // s between a chunk's arrival and the filter release
   double late_chunk_grace = 0.004; // s the phase-locked filter waits at most for an overdue chunk
+
+  /// The numeric attributes: the SetParam service's names and the nodelet's parameters of the
+  /// same names (strategy has its own service).
+  static const ParamTable<Attributes>& table();
 };
 
 /// One line naming the bad value and the accepted range, or "" when `a` is valid;
 /// `strategies` is the list the controller knows.
 std::string validate(const Attributes& a, const std::vector<std::string>& strategies);
 
-/// The numeric attributes by name, for the SetParam service (strategy has its own service).
-std::vector<std::string> numericAttributeNames();
 /// Sets attribute `name` of `a` to `value`; false (and `error` says why) for an unknown name.
 /// The caller still runs validate() on the result.
 bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string& error);

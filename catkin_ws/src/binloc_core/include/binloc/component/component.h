@@ -56,6 +56,28 @@ struct ComponentOptions {
   /// CLOCK_MONOTONIC ns of the audio arrivals and of the exceptions' time-outs (tests pass a
   /// scripted clock).
   std::int64_t (*clock)() = monotonicNowNs;
+
+  /// s: the control task's period (filter_period_ns x control_multiple).
+  double controlPeriod() const;
+  /// "" when the options are consistent and `controller_period` (the controller's
+  /// `controller.period`, s) is the control task's period; else a line naming the parameter,
+  /// both values and the remedy.
+  std::string validate(double controller_period) const;
+};
+
+/// What the reader of an out port may do: take the newest value and look at it (the writer's
+/// side, back() and publish(), belongs to the tasks).
+template <class T>
+class PortReader {
+ public:
+  explicit PortReader(LatestValue<T>& port) : port_(port) {}
+  /// Takes the newest value if one was published since; whether front() changed.
+  bool fetch() { return port_.fetch(); }
+  /// The value taken by the last successful fetch().
+  const T& front() const { return port_.front(); }
+
+ private:
+  LatestValue<T>& port_;
 };
 
 class Component : private ActivityCodels {
@@ -93,10 +115,10 @@ class Component : private ActivityCodels {
   // ---- out ports (one reader thread: the ROS publisher) ----
   /// Waits until the tasks have written the ports (a cycle ended) or `timeout_ns` passed.
   bool waitForCycle(std::int64_t timeout_ns);
-  LatestValue<LikelihoodPort>& likelihoodPort() { return likelihood_; }
-  LatestValue<PosteriorPort>& posteriorPort() { return posterior_; }
-  LatestValue<CommandPort>& commandPort() { return command_; }
-  LatestValue<StatePort>& statePort() { return state_; }
+  PortReader<LikelihoodPort> likelihoodPort() { return PortReader<LikelihoodPort>(likelihood_); }
+  PortReader<PosteriorPort> posteriorPort() { return PortReader<PosteriorPort>(posterior_); }
+  PortReader<CommandPort> commandPort() { return PortReader<CommandPort>(command_); }
+  PortReader<StatePort> statePort() { return PortReader<StatePort>(state_); }
   bool nextEvent(ActivityEvent& event) { return events_.tryPop(event); }
 
   // ---- task bodies, public so that tests step the component without the thread ----

@@ -31,6 +31,9 @@ struct MotionLimits {
   /// 1/s: the base turns to bring the neck back to 0 at this rate, without changing the head's
   /// yaw rate, so that the neck keeps room to move both ways.
   double neck_centering_gain = 0.5;
+
+  /// The `limits` map of the `controller` section.
+  static const ParamTable<MotionLimits>& table();
 };
 
 struct ControllerParams {
@@ -66,6 +69,8 @@ struct ControllerParams {
 
   /// Empty when valid, otherwise one line naming every bad parameter and its accepted range.
   std::string validate() const;
+  /// The `controller` section of a parameter file; `limits` and `itd` are nested maps.
+  static const ParamTable<ControllerParams>& table();
 };
 
 }  // namespace binloc

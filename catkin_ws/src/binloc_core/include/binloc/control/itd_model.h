@@ -24,6 +24,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "binloc/common/angles.h"
+#include "binloc/common/param_table.h"
 
 namespace binloc {
 
@@ -49,6 +50,8 @@ struct ItdModelParams {
 
   /// Empty when valid, otherwise one line naming every bad parameter.
   std::string validate() const;
+  /// The `itd` map of the `controller` section.
+  static const ParamTable<ItdModelParams>& table();
 };
 
 class ItdModel {

@@ -43,6 +43,8 @@ struct FilterParams {
 
   /// Empty when valid, otherwise one line naming every bad parameter.
   std::string validate() const;
+  /// The `filter` section of a parameter file; the mixture's keys sit in `likelihood_mixture`.
+  static const ParamTable<FilterParams>& table();
 };
 
 }  // namespace binloc

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "binloc/common/param_table.h"
+
 namespace binloc {
 
 struct LikelihoodComponent {
@@ -62,6 +64,8 @@ struct LikelihoodMixtureParams {
   double mirror_tolerance = 0.175;
 
   std::string validate() const;
+  /// The `likelihood_mixture` map of the `filter` section.
+  static const ParamTable<LikelihoodMixtureParams>& table();
 };
 
 /// Approximates a log pseudo-likelihood sampled on an azimuth grid (ascending, rad; a grid that

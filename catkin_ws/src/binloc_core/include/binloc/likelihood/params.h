@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <string>
 
-namespace YAML { class Node; }
+#include "binloc/common/param_table.h"
 
 namespace binloc {
 
@@ -52,11 +52,8 @@ struct LikelihoodParams {
 
   /// Empty when the parameters are consistent, else a one-line message naming the parameter.
   std::string validate() const;
+  /// The `likelihood` section of a parameter file (`window` is "hann" or "rectangular").
+  static const ParamTable<LikelihoodParams>& table();
 };
-
-/// Reads the keys of LikelihoodParams (same names; `window` is "hann" or "rectangular") from a
-/// YAML map, keeping defaults for absent keys. Throws std::runtime_error naming a bad or unknown
-/// key, or the parameter validate() rejects.
-LikelihoodParams likelihoodParamsFromYaml(const YAML::Node& section, LikelihoodParams defaults = {});
 
 }  // namespace binloc

@@ -17,25 +17,12 @@
 #include "binloc/filter/filter_params.h"
 #include "binloc/filter/gm_sr_ukf.h"
 #include "binloc/hrtf/hrtf_set.h"
+#include "binloc/io/pipeline_params.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/params.h"
 #include "binloc/replay/trajectory.h"
 
 namespace binloc {
-
-/// binloc's parameter file (`--params FILE.yaml` of binloc_replay, `~params` of the robot's
-/// component): stage 1, stage 2 and the controller of stage 3, which the replay has not (it only
-/// checks that section, so that one file serves offline and on the robot).
-struct PipelineParams {
-  LikelihoodParams likelihood;
-  FilterParams filter;
-  ControllerParams controller;
-};
-
-/// Reads the `likelihood`, `filter` and `controller` sections of a parameter file (other
-/// top-level keys are errors); absent keys keep their defaults. Throws std::runtime_error
-/// "PATH: ..." naming the problem and the key.
-PipelineParams pipelineParamsFromYaml(const std::string& path);
 
 /// One filter step.
 struct EstimateRow {

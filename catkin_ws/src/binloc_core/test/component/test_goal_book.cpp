@@ -1,0 +1,77 @@
+// The goal bookkeeping of a front end: who ended each Localize instance, as its client is told.
+#include <gtest/gtest.h>
+
+#include "binloc/component/goal_book.h"
+
+using namespace binloc::component;
+
+namespace {
+ActivityEvent ended(std::uint32_t instance, ActivityEnd end) {
+  ActivityEvent e;
+  e.instance = instance;
+  e.end = end;
+  return e;
+}
+using Book = GoalBook<std::string>;  // a client's handle: any copyable, comparable value
+}  // namespace
+
+TEST(GoalBook, ANewerGoalInterruptsTheRunningOneAndItsResultSaysSo) {
+  Book book;
+  book.accept(1, "first");
+  book.accept(2, "second");
+  std::string handle;
+  GoalOutcome outcome;
+  ASSERT_TRUE(book.finish(ended(1, ActivityEnd::interrupted), handle, outcome));
+  EXPECT_EQ(handle, "first");
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::canceled);
+  EXPECT_EQ(outcome.text, "interrupted by goal 2");
+  EXPECT_EQ(outcome.detail, "interrupted by goal 2");
+  EXPECT_EQ(book.find(1), nullptr);
+  ASSERT_NE(book.find(2), nullptr);
+  EXPECT_EQ(*book.find(2), "second");
+  EXPECT_FALSE(book.finish(ended(1, ActivityEnd::interrupted), handle, outcome)) << "reported twice";
+}
+
+TEST(GoalBook, ACancelMarksOnlyTheInstancesOfThatHandle) {
+  Book book;
+  book.accept(3, "a");
+  EXPECT_TRUE(book.cancel("b").empty());
+  EXPECT_EQ(book.cancel("a"), std::vector<std::uint32_t>{3});
+  std::string handle;
+  GoalOutcome outcome;
+  ASSERT_TRUE(book.finish(ended(3, ActivityEnd::interrupted), handle, outcome));
+  EXPECT_EQ(outcome.text, "cancelled");
+}
+
+TEST(GoalBook, StopInterruptsEveryBookedGoal) {
+  Book book;
+  book.accept(4, "a");
+  book.stopAll();
+  std::string handle;
+  GoalOutcome outcome;
+  ASSERT_TRUE(book.finish(ended(4, ActivityEnd::interrupted), handle, outcome));
+  EXPECT_EQ(outcome.text, "interrupted by Stop");
+}
+
+TEST(GoalBook, SuccessAndFailureAreReportedWithTheExceptionAndUnknownInstancesAreNotOurs) {
+  Book book;
+  book.accept(5, "a");
+  book.accept(6, "b");
+  ActivityEvent failed = ended(5, ActivityEnd::failed);
+  failed.exception.raise(ExceptionCode::e_no_audio, "no audio for 0.6 s");
+  std::string handle;
+  GoalOutcome outcome;
+  ASSERT_TRUE(book.finish(failed, handle, outcome));
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::aborted);
+  EXPECT_EQ(outcome.text, "e_no_audio: no audio for 0.6 s");
+  EXPECT_EQ(outcome.detail, "no audio for 0.6 s");
+  ASSERT_TRUE(book.finish(ended(6, ActivityEnd::succeeded), handle, outcome));
+  EXPECT_EQ(handle, "b");
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::succeeded);
+  EXPECT_EQ(outcome.text, "entropy below the goal's threshold");
+  EXPECT_FALSE(book.finish(ended(7, ActivityEnd::succeeded), handle, outcome));
+}
+
+TEST(GoalBook, AnInterruptionWithoutAKnownCauseSaysInterrupted) {
+  EXPECT_EQ(goalOutcome(ended(8, ActivityEnd::interrupted), "").text, "interrupted");
+}
