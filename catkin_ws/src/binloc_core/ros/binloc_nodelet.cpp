@@ -24,7 +24,9 @@ const char* kCommandChannel = "BINLOC_MOTION_COMMAND";
 const char* kNeckChannel = "BINLOC_NECK_STATE";
 
 // The component's diagnostics policy (diagnostics.h) into diagnostic_updater.
-static_assert(static_cast<int>(Level::warn) == diagnostic_msgs::DiagnosticStatus::WARN &&
+static_assert(static_cast<int>(Level::ok) == diagnostic_msgs::DiagnosticStatus::OK &&
+                  static_cast<int>(Level::warn) == diagnostic_msgs::DiagnosticStatus::WARN &&
+                  static_cast<int>(Level::error) == diagnostic_msgs::DiagnosticStatus::ERROR &&
                   static_cast<int>(Level::stale) == diagnostic_msgs::DiagnosticStatus::STALE,
               "Level follows diagnostic_msgs' levels");
 void copyStatus(const Status& from, diagnostic_updater::DiagnosticStatusWrapper& to) {

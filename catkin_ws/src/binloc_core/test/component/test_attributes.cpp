@@ -54,8 +54,10 @@ TEST(Attributes, TheSetParamNamesAreTheTableAndEachSetsItsOwnAttribute) {
     std::string error;
     ASSERT_TRUE(setNumericAttribute(a, name, 0.0125, error)) << error;
     EXPECT_EQ(a.*member, 0.0125) << name;
-    for (const auto& [other, other_member] : reals)
-      if (other != name) EXPECT_EQ(a.*other_member, Attributes().*other_member) << name << " changed " << other;
+    for (const auto& [other, other_member] : reals) {
+      if (other == name) continue;
+      EXPECT_EQ(a.*other_member, Attributes().*other_member) << name << " changed " << other;
+    }
     EXPECT_EQ(a.phase_lock, Attributes().phase_lock) << name;
     EXPECT_EQ(validate(a, kStrategies), "") << name;
   }

@@ -77,8 +77,8 @@ TEST(Controller, ValidateNamesTheBadParameters) {
   p.horizon_steps = 0;
   p.itd.head_radius = 2.0;
   const std::string msg = p.validate();
-  EXPECT_NE(msg.find("limits.max_linear_speed=-1"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("horizon_steps=0"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller.limits.max_linear_speed must be > 0 m/s (got -1)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("controller.horizon_steps must be in [1, 50] (got 0)"), std::string::npos) << msg;
   EXPECT_NE(msg.find("head_radius"), std::string::npos) << msg;
   try {
     Controller c(p);

@@ -8,19 +8,11 @@
 
 using namespace binloc;
 
-namespace {
-ControllerParams controllerParamsFromYaml(const YAML::Node& n) {
-  ControllerParams p;
-  readParams(n, ControllerParams::table(), p);
-  return p;
-}
-}  // namespace
-
 TEST(ControllerParamsYaml, ReadsNestedSectionsAndKeepsDefaults) {
   const YAML::Node n = YAML::Load(
       "strategy: info_horizon\nbase: differential\nhorizon_steps: 8\n"
       "limits: {max_linear_speed: 0.2, neck_max: 1.5}\nitd: {head_radius: 0.09}\n");
-  const ControllerParams p = controllerParamsFromYaml(n);
+  const ControllerParams p = paramsFromYaml<ControllerParams>(n);
   EXPECT_EQ(p.strategy, "info_horizon");
   EXPECT_EQ(p.base, BaseKind::Differential);
   EXPECT_EQ(p.horizon_steps, 8);
@@ -34,7 +26,7 @@ TEST(ControllerParamsYaml, ReadsNestedSectionsAndKeepsDefaults) {
 TEST(ControllerParamsYaml, ErrorsNameTheKey) {
   auto message = [](const char* text) {
     try {
-      controllerParamsFromYaml(YAML::Load(text));
+      paramsFromYaml<ControllerParams>(YAML::Load(text));
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }

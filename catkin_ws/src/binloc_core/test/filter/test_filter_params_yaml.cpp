@@ -7,30 +7,22 @@
 
 using namespace binloc;
 
-namespace {
-FilterParams filterParamsFromYaml(const YAML::Node& n) {
-  FilterParams p;
-  readParams(n, FilterParams::table(), p);
-  return p;
-}
-}  // namespace
-
 TEST(FilterParamsYaml, ReadsKeysAndKeepsDefaults) {
   const YAML::Node n = YAML::Load(
       "max_hypotheses: 32\nrange_max: 4.0\nlikelihood_mixture: {temperature: 3.0, max_components: 2}\n");
-  const FilterParams p = filterParamsFromYaml(n);
+  const FilterParams p = paramsFromYaml<FilterParams>(n);
   EXPECT_EQ(p.max_hypotheses, 32);
   EXPECT_DOUBLE_EQ(p.range_max, 4.0);
   EXPECT_DOUBLE_EQ(p.likelihood.temperature, 3.0);
   EXPECT_EQ(p.likelihood.max_components, 2);
   EXPECT_DOUBLE_EQ(p.range_min, FilterParams{}.range_min);
-  EXPECT_EQ(filterParamsFromYaml(YAML::Node()).max_hypotheses, FilterParams{}.max_hypotheses);
+  EXPECT_EQ(paramsFromYaml<FilterParams>(YAML::Node()).max_hypotheses, FilterParams{}.max_hypotheses);
 }
 
 TEST(FilterParamsYaml, NamesTheBadKey) {
   const auto message = [](const char* text) {
     try {
-      filterParamsFromYaml(YAML::Load(text));
+      paramsFromYaml<FilterParams>(YAML::Load(text));
     } catch (const std::runtime_error& e) {
       return std::string(e.what());
     }

@@ -60,8 +60,9 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
 }
 
 int run(const Options& o) {
-  binloc::LikelihoodParams params;
-  if (!o.params.empty()) binloc::readParams(binloc::loadYamlFile(o.params)["likelihood"], binloc::LikelihoodParams::table(), params);
+  const binloc::LikelihoodParams params =
+      o.params.empty() ? binloc::LikelihoodParams{}
+                       : binloc::paramsFromYaml<binloc::LikelihoodParams>(binloc::loadYamlFile(o.params)["likelihood"]);
   binloc::AudioBuffer audio = binloc::readWav(o.wav);
   if (audio.channels != 2)
     throw std::runtime_error(o.wav + ": need 2 channels (0 = left ear, 1 = right ear), file has " +

@@ -89,4 +89,11 @@ void readParams(const YAML::Node& section, const ParamTable<S>& table, S& s) {
   if (!problem.empty()) throw std::runtime_error(problem);
 }
 
+/// A settings struct S (S::table() names its keys) from its section; `defaults` for absent keys.
+template <class S>
+S paramsFromYaml(const YAML::Node& section, S defaults = {}) {
+  readParams(section, S::table(), defaults);
+  return defaults;
+}
+
 }  // namespace binloc
