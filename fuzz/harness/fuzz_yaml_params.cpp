@@ -1,7 +1,7 @@
-// Parameter and scenario YAML: the replay tool's --params file and the simulator's scenario.
+// Parameter and scenario YAML: the parameter file (--params, ~params) and the simulator's scenario.
 #include <stdexcept>
 
-#include "binloc/replay/offline_pipeline.h"
+#include "binloc/io/pipeline_params.h"
 #include "binloc/sim/scenario.h"
 #include "fuzz_input_file.h"
 
