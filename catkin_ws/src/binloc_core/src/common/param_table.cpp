@@ -7,6 +7,7 @@ namespace binloc {
 
 std::string formatNumber(double v) {
   std::ostringstream s;
+  s.precision(12);  // integers (seeds, counts) in full; no binary-fraction tails
   s << v;
   return s.str();
 }

@@ -20,4 +20,5 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_SOURCE_DIR}/test/io/test_param_tables.cpp
     ${PROJECT_SOURCE_DIR}/test/io/test_pipeline_params.cpp)
   target_link_libraries(test_io binloc_io_params gtest_main)
+  target_compile_definitions(test_io PRIVATE BINLOC_PARAMS_DOC="${PROJECT_SOURCE_DIR}/PARAMETERS.md")
 endif()

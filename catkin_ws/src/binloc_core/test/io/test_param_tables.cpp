@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <sstream>
 
 #include "binloc/control/controller_params.h"
@@ -173,4 +175,26 @@ TEST(ParamTables, RefusalsReadAsTheyShould) {
             "max_linear_accel, max_yaw_rate, max_yaw_accel, max_base_yaw_rate, neck_min, neck_max, max_neck_speed, "
             "neck_centering_gain)");
   EXPECT_EQ(refusal<ControllerParams>(YAML::Load("limits: 3")), "parameter section 'controller.limits' must be a map");
+}
+
+TEST(ParamTables, TheParameterFileReferenceIsTheTables) {
+  const std::string header = "| key | default | accepted | meaning |\n|---|---|---|---|\n";
+  const std::string text =
+      "# binloc's parameter file\n\n"
+      "The sections of `binloc_replay --params FILE.yaml` and of the component's `~params`, generated from the\n"
+      "parameter tables (`table()` of LikelihoodParams, FilterParams and ControllerParams): rerun\n"
+      "`BINLOC_UPDATE_PARAMS_DOC=1 test_io --gtest_filter=ParamTables.TheParameterFileReferenceIsTheTables`\n"
+      "after changing a table. A dotted key sits in a nested map (`limits: {max_linear_speed: 0.2}`).\n\n"
+      "## likelihood\n\n" + header + LikelihoodParams::table().markdown(LikelihoodParams()) +
+      "\n## filter\n\n" + header + FilterParams::table().markdown(FilterParams()) +
+      "\n## controller\n\n" + header + ControllerParams::table().markdown(ControllerParams());
+  if (std::getenv("BINLOC_UPDATE_PARAMS_DOC")) std::ofstream(BINLOC_PARAMS_DOC) << text;
+  std::ifstream in(BINLOC_PARAMS_DOC);
+  std::stringstream doc;
+  doc << in.rdbuf();
+  EXPECT_EQ(doc.str(), text) << BINLOC_PARAMS_DOC << " is stale: regenerate it as it says";
+  EXPECT_NE(text.find("| `controller.limits.max_linear_speed` | 0.3 m/s | > 0 m/s | norm of the head's "
+                      "translational velocity |"),
+            std::string::npos);
+  EXPECT_NE(text.find("| `likelihood.window` | hann | hann, rectangular | STFT window |"), std::string::npos);
 }

@@ -54,7 +54,7 @@ struct Param {
   std::function<void(S&, const std::string&)> set_text;
 };
 
-/// `value` as messages print it (shortest form: 0.1, 5, 1e-05).
+/// `value` as messages print it (12 significant digits: 0.1, 20130614, 1e-05).
 std::string formatNumber(double value);
 /// "NAME must be BOUNDS UNIT (got VALUE)": the refusal of a numeric value out of its bounds.
 std::string boundsRefusal(const std::string& name, double value, const Bounds& bounds, const std::string& unit);
@@ -170,6 +170,31 @@ class ParamTable {
   }
   /// "" when `s` is valid, else every problem on one line.
   std::string validate(const S& s) const { return joinProblems(problems(s)); }
+
+  /// The reference of the table as Markdown rows: | key | default | accepted | doc |.
+  std::string markdown(const S& defaults) const {
+    std::string out;
+    for (const Param<S>& p : params_) {
+      out += "| `" + qualified(p.name) + "` | ";
+      switch (p.kind) {
+        case ParamKind::text:
+          out += p.get_text(defaults) + " | a name";
+          break;
+        case ParamKind::boolean:
+          out += std::string(p.get(defaults) != 0.0 ? "true" : "false") + " | true or false";
+          break;
+        case ParamKind::choice: {
+          out += p.choices.at(static_cast<std::size_t>(p.get(defaults))) + " | ";
+          for (std::size_t i = 0; i < p.choices.size(); ++i) out += (i ? ", " : "") + p.choices[i];
+          break;
+        }
+        default:
+          out += formatNumber(p.get(defaults)) + (p.unit.empty() ? "" : " " + p.unit) + " | " + p.bounds.text(p.unit);
+      }
+      out += " | " + p.doc + " |\n";
+    }
+    return out;
+  }
 
   /// Sets the numeric parameter `name` (kind checked; bounds are validate()'s); false and
   /// `error` for an unknown name, a text parameter or a value of the wrong kind.
