@@ -13,8 +13,9 @@ add_library(binloc_component
   maths_pipeline.cpp
   periodic.cpp
   ports.cpp
-  pose_history.cpp)
-target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter
+  pose_history.cpp
+  track_port.cpp)
+target_link_libraries(binloc_component PUBLIC binloc_common binloc_hrtf binloc_likelihood binloc_filter binloc_pipeline
   binloc_control Threads::Threads)
 
 if(CATKIN_ENABLE_TESTING)
@@ -28,6 +29,7 @@ if(CATKIN_ENABLE_TESTING)
     ${component_test_dir}/test_periodic.cpp
     ${component_test_dir}/test_component.cpp
     ${component_test_dir}/test_bad_numbers.cpp
+    ${component_test_dir}/test_posterior_port.cpp
     ${component_test_dir}/test_component_options.cpp
     ${component_test_dir}/test_diagnostics.cpp
     ${component_test_dir}/test_goal_book.cpp)
@@ -38,4 +40,7 @@ if(CATKIN_ENABLE_TESTING)
   # The component with the real stages on rendered audio holding NaN, Inf and silence.
   catkin_add_gtest(test_component_rendered ${component_test_dir}/test_bad_numbers_rendered.cpp)
   target_link_libraries(test_component_rendered binloc_component binloc_render gtest_main)
+  # The component, the replay and the simulator's chain of stages agree window by window.
+  catkin_add_gtest(test_front_ends_agree ${PROJECT_SOURCE_DIR}/test/pipeline/test_front_ends_agree.cpp)
+  target_link_libraries(test_front_ends_agree binloc_component binloc_replay binloc_render gtest_main)
 endif()

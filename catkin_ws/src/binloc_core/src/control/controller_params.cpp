@@ -47,11 +47,8 @@ const ParamTable<MotionLimits>& MotionLimits::table() {
           .real("max_yaw_rate", &P::max_yaw_rate, above(0.0), "rad/s", "head (neck + base) yaw rate")
           .real("max_yaw_accel", &P::max_yaw_accel, above(0.0), "rad/s^2", "head yaw acceleration")
           .real("max_base_yaw_rate", &P::max_base_yaw_rate, above(0.0), "rad/s", "base yaw rate")
-          .real("neck_min", &P::neck_min, below(0.0), "rad", "neck joint's lower limit")
-          .real("neck_max", &P::neck_max, above(0.0), "rad", "neck joint's upper limit")
-          .real("max_neck_speed", &P::max_neck_speed, above(0.0), "rad/s", "neck joint speed")
           .real("neck_centering_gain", &P::neck_centering_gain, atLeast(0.0), "1/s",
-                "rate at which the base brings the neck back to 0");
+                "rate at which the base brings the neck (the yaw joint) back to 0");
   return t;
 }
 
@@ -66,7 +63,6 @@ const ParamTable<ControllerParams>& ControllerParams::table() {
           .nest("limits", &P::limits, MotionLimits::table())
           .boolean("use_most_probable", &P::use_most_probable,
                    "belief of the strategies: the most probable hypothesis instead of the moment-matched Gaussian")
-          .nest("itd", &P::itd, ItdModelParams::table())
           .real("itd_noise_std", &P::itd_noise_std, above(0.0), "s", "exploration measurement noise")
           .real("ukf_alpha", &P::ukf_alpha, openClosed(0.0, 1.0), "", "unscented transform spread")
           .real("ukf_beta", &P::ukf_beta, anyFinite(), "", "unscented transform prior knowledge")
@@ -89,6 +85,7 @@ const ParamTable<ControllerParams>& ControllerParams::table() {
                    "info_horizon: coordinate-descent sweeps after the grid search")
           .real("measurements_per_step", &P::measurements_per_step, above(0.0), "",
                 "filter updates per control period")
+          .check([](const P& p) { return validateJoints(p.joints); })
           .check([](const P& p) {
             try {
               parseStrategy(p.strategy);

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "binloc/control/controller_params_yaml.h"
 #include "binloc/io/yaml_params.h"
 
 namespace binloc {
@@ -14,7 +15,7 @@ PipelineParams pipelineParamsFromYaml(const std::string& path) {
     rejectUnknownKeys(root, "top level", {"likelihood", "filter", "controller"});
     readParams(root["likelihood"], LikelihoodParams::table(), p.likelihood);
     readParams(root["filter"], FilterParams::table(), p.filter);
-    readParams(root["controller"], ControllerParams::table(), p.controller);
+    p.controller = controllerParamsFromYaml(root["controller"]);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(path + ": " + e.what());
   }

@@ -62,7 +62,7 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
     cycle();
     if (component->posteriorPort().fetch()) {
       EXPECT_TRUE(allFinite(component->posteriorPort().front())) << "cycle " << i;
-      EXPECT_TRUE(std::isfinite(component->posteriorPort().front().entropy));
+      EXPECT_TRUE(std::isfinite(component->posteriorPort().front().tracks[0].entropy));
     }
     ASSERT_TRUE(component->statePort().fetch());
     const StatePort& s = component->statePort().front();
@@ -80,30 +80,47 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
   ASSERT_TRUE(ended);
   EXPECT_EQ(event.instance, id);
   EXPECT_EQ(event.end, ActivityEnd::succeeded);
-  EXPECT_TRUE(std::isfinite(event.estimate.entropy));
+  EXPECT_TRUE(std::isfinite(event.estimate.tracks[0].entropy));
   EXPECT_EQ(component->statePort().front().posterior_rejections, 1u);
   EXPECT_EQ(component->statePort().front().filter_steps + 1, component->statePort().front().windows);
 }
 
 TEST_F(ComponentTest, NonFinitePosesAndNeckAnglesAreIgnored) {
-  component->setNeck(0.25, false, "");
+  component->setJoints(neckJoint(0.25), false, "");
   cycle();
   localize(-1000.0);
   // A NaN pose newer than the next chunks would, if kept, be interpolated into every window.
   component->pushPose({0.06, Pose2{std::nan(""), 0.0, 0.0}});
   component->pushPose({std::nan(""), Pose2{}});
-  component->setNeck(std::nan(""), false, "");
+  component->setJoints(neckJoint(std::nan("")), false, "");
   for (int i = 0; i < 8; ++i) cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().nonfinite_inputs, 3u);
   EXPECT_TRUE(component->statePort().front().head_pose_known);
   EXPECT_GE(script.controls, 2);
   EXPECT_EQ(script.last_neck_angle, 0.25) << "the controller got the last finite neck angle";
-  for (const Pose2& m : script.motions) EXPECT_TRUE(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.yaw));
+  for (const Pose2& m : script.heads) EXPECT_TRUE(std::isfinite(m.x) && std::isfinite(m.y) && std::isfinite(m.yaw));
   // The angle is ignored, not the drive's fault state that came with it.
-  component->setNeck(std::nan(""), true, "EMCY 0x8611 following error");
+  component->setJoints(neckJoint(std::nan("")), true, "EMCY 0x8611 following error");
   cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().nonfinite_inputs, 4u);
   EXPECT_TRUE(component->statePort().front().neck_fault);
+}
+
+TEST_F(ComponentTest, ANonFiniteJointKeepsItsLastAngleAndTheOthersMoveOn) {
+  JointArray pan_tilt;
+  pan_tilt.add("neck_joint", 0.25);
+  pan_tilt.add("tilt", -0.1);
+  component->setJoints(pan_tilt, false, "");
+  cycle();
+  localize(-1000.0);
+  pan_tilt.position = {0.5, std::nan("")};
+  component->setJoints(pan_tilt, false, "");
+  for (int i = 0; i < 4; ++i) cycle();
+  ASSERT_TRUE(component->statePort().fetch());
+  EXPECT_EQ(component->statePort().front().nonfinite_inputs, 1u);
+  ASSERT_EQ(script.last_joints.count, 2u);
+  EXPECT_EQ(script.last_joints.position[script.last_joints.find("neck_joint")], 0.5);
+  EXPECT_EQ(script.last_joints.position[script.last_joints.find("tilt")], -0.1);
 }

@@ -1,5 +1,5 @@
 // The component's logic on a scripted pipeline and a scripted clock: the Localize activity's
-// codels, every named exception, preemption, cancel, reset, attributes, and the head motion
+// codels, every named exception, preemption, cancel, reset, attributes, and the head pose
 // handed to the filter.
 #include <gtest/gtest.h>
 
@@ -22,16 +22,48 @@ TEST_F(ComponentTest, LocalizeSucceedsOnceTheEntropyFallsBelowTheThreshold) {
   EXPECT_EQ(event.instance, id);
   EXPECT_EQ(event.end, ActivityEnd::succeeded);
   EXPECT_FALSE(event.exception);
-  EXPECT_LT(event.estimate.entropy, 2.45);
+  EXPECT_LT(event.estimate.tracks[0].entropy, 2.45);
   // Exec at cycle 6 saw entropy 2.3 and yielded stop; the stop codel ran at cycle 8, and the
   // result carries the newest posterior then (filter step 9).
-  EXPECT_NEAR(event.estimate.entropy, 2.1, 1e-12);
+  EXPECT_NEAR(event.estimate.tracks[0].entropy, 2.1, 1e-12);
   // The stop codel leaves the zero command on the command port.
   ASSERT_TRUE(component->commandPort().fetch());
   EXPECT_FALSE(component->commandPort().front().moving);
-  EXPECT_EQ(component->commandPort().front().neck_velocity, 0.0);
+  // No joint was commanded or measured: the zero command names none.
+  EXPECT_EQ(component->commandPort().front().joints.count, 0u);
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().codel, CodelState::ether);
+}
+
+TEST_F(ComponentTest, WithSeveralTracksLocalizeSucceedsOnlyOnceEveryTrackIsCertain) {
+  // Track 1 falls below 2.45 at filter step 6 (2.4); track 2 is uninitialised until step 9 and
+  // then 0.5 nats above track 1, so it falls below at step 11 (3.0 + 0.5 - 1.1 = 2.4).
+  script.second_track_from = 9;
+  script.second_track_lag = 0.5;
+  for (int i = 0; i < 4; ++i) cycle();
+  localize(2.45);
+  ActivityEvent event;
+  ASSERT_TRUE(runUntilEvent(event));
+  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  ASSERT_EQ(event.estimate.track_count, 2u);
+  EXPECT_EQ(event.estimate.tracks[0].id, kSingleTrackId);
+  EXPECT_EQ(event.estimate.tracks[1].id, kSingleTrackId + 1);
+  EXPECT_TRUE(event.estimate.tracks[1].initialised);
+  // Exec at cycle 10 saw step 11's posterior and yielded stop; the stop codel ran at cycle 12,
+  // with step 13's posterior: 3.0 - 1.3 = 1.7 and 2.2.
+  EXPECT_NEAR(event.estimate.tracks[0].entropy, 1.7, 1e-12);
+  EXPECT_NEAR(event.estimate.tracks[1].entropy, 2.2, 1e-12);
+}
+
+TEST_F(ComponentTest, LocalizeDoesNotSucceedWhileATrackIsUninitialised) {
+  script.second_track_from = 1000;  // never
+  cycle();
+  localize(2.45, 1.0);
+  ActivityEvent event;
+  ASSERT_TRUE(runUntilEvent(event));
+  EXPECT_EQ(event.end, ActivityEnd::failed);
+  EXPECT_EQ(event.exception.code, ExceptionCode::e_timeout);
+  EXPECT_LT(event.estimate.tracks[0].entropy, 2.45 - 1.0) << "the first track alone was certain long before";
 }
 
 TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
@@ -42,7 +74,9 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   const CommandPort& cmd = component->commandPort().front();
   EXPECT_TRUE(cmd.moving);
   EXPECT_EQ(cmd.base_vx, 0.1);
-  EXPECT_EQ(cmd.neck_velocity, 0.2);
+  ASSERT_EQ(cmd.joints.count, 1u);
+  EXPECT_STREQ(cmd.joints.nameOf(0), "neck_joint");
+  EXPECT_EQ(cmd.joints.velocity[0], 0.2);
   EXPECT_STREQ(cmd.strategy, "info_gradient");
   EXPECT_GT(cmd.header.audio_arrival_ns, 0);
   ASSERT_TRUE(component->statePort().fetch());
@@ -51,21 +85,29 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   EXPECT_EQ(s.task_count, 2u);
   EXPECT_STREQ(s.tasks[0].name, "filter");
   EXPECT_STREQ(s.tasks[1].name, "control");
+  // Stopped, the command is zero for the joint it moved, by name.
+  component->interruptLocalize(0);
+  for (int i = 0; i < 3; ++i) cycle();
+  ASSERT_TRUE(component->commandPort().fetch());
+  const CommandPort& stop = component->commandPort().front();
+  EXPECT_FALSE(stop.moving);
+  ASSERT_EQ(stop.joints.count, 1u);
+  EXPECT_STREQ(stop.joints.nameOf(0), "neck_joint");
+  EXPECT_EQ(stop.joints.velocity[0], 0.0);
 }
 
-TEST_F(ComponentTest, TheFilterIsGivenTheHeadMotionBetweenTheWindowTimes) {
+TEST_F(ComponentTest, TheFilterIsGivenTheHeadPoseAtEachWindowCentre) {
   for (int i = 0; i < 6; ++i) cycle();
-  ASSERT_EQ(script.motions.size(), 6u);
-  EXPECT_EQ(script.dts[0], 0.0);  // the first window has no predecessor
-  for (std::size_t k = 1; k < script.motions.size(); ++k) {
-    EXPECT_NEAR(script.dts[k], 0.05, 1e-12);
+  ASSERT_EQ(script.heads.size(), 6u);
+  for (std::size_t k = 0; k < script.heads.size(); ++k) {
     // Window k holds samples 50 k .. 50 k + 49; its centre sample is 50 k + 25.
-    const double t1 = 0.05 * static_cast<double>(k) + 0.025;
-    const Pose2 expected = Pose2::between(head(t1 - 0.05), head(t1));
-    // Poses are interpolated linearly between 10 ms samples of a curved path: 1e-4 close.
-    EXPECT_NEAR(script.motions[k].x, expected.x, 1e-4);
-    EXPECT_NEAR(script.motions[k].y, expected.y, 1e-4);
-    EXPECT_NEAR(script.motions[k].yaw, expected.yaw, 1e-9);
+    const double t = 0.05 * static_cast<double>(k) + 0.025;
+    EXPECT_NEAR(script.times[k], t, 1e-12);
+    // Poses are interpolated linearly between 10 ms samples of a curved path: 1e-4 close; the
+    // yaw, linear in t, exactly so.
+    EXPECT_NEAR(script.heads[k].x, head(t).x, 1e-4);
+    EXPECT_NEAR(script.heads[k].y, head(t).y, 1e-4);
+    EXPECT_NEAR(script.heads[k].yaw, head(t).yaw, 1e-12);
   }
   // Each window was the newest one: its first sample is index 50 k (encoded in the samples).
   ASSERT_TRUE(component->likelihoodPort().fetch());
@@ -144,14 +186,14 @@ TEST_F(ComponentTest, AnUnknownHeadPoseRaisesNoTf) {
   ASSERT_TRUE(runUntilEvent(event, 10));
   EXPECT_EQ(event.exception.code, ExceptionCode::e_no_tf);
   EXPECT_NE(std::string(event.exception.detail).find("no odom -> head pose"), std::string::npos);
-  EXPECT_TRUE(script.motions.empty());  // no filter step without the head pose
+  EXPECT_TRUE(script.heads.empty());  // no filter step without the head pose
 }
 
 TEST_F(ComponentTest, ANeckFaultRaisesNeckFault) {
   cycle();
   localize(0.1);
   cycle();
-  component->setNeck(0.3, true, "EMCY 0x8611 following error");
+  component->setJoints(neckJoint(0.3), true, "EMCY 0x8611 following error");
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
   EXPECT_EQ(event.exception.code, ExceptionCode::e_neck_fault);
@@ -228,13 +270,13 @@ TEST_F(ComponentTest, CancelInterruptsAndStopsTheMotion) {
   EXPECT_EQ(component->commandPort().front().base_vx, 0.0);
 }
 
-TEST_F(ComponentTest, ResetForgetsThePosteriorAndThePreviousWindow) {
+TEST_F(ComponentTest, ResetForgetsThePosteriorBeforeTheNextWindow) {
   for (int i = 0; i < 3; ++i) cycle();
   component->reset();
+  EXPECT_EQ(script.filter_resets, 0);  // a request, served by the filter task
   cycle();
   EXPECT_EQ(script.filter_resets, 1);
-  ASSERT_EQ(script.dts.size(), 4u);
-  EXPECT_EQ(script.dts[3], 0.0);  // first step after the reset: no prediction
+  EXPECT_EQ(script.heads.size(), 4u);  // and the filter goes on with the next window
 }
 
 TEST_F(ComponentTest, AttributesAreValidatedThenReachTheTasks) {
@@ -286,7 +328,7 @@ TEST_F(ComponentTest, TheFilterReleasesLockOntoTheChunkArrivals) {
   }
   // phase_margin (2 ms) after an arrival, within the 0.25 ms dead band.
   EXPECT_NEAR(static_cast<double>(lateness), 2e6, 0.3e6);
-  EXPECT_GT(script.motions.size(), 70u);  // the filter kept running while the grid moved
+  EXPECT_GT(script.heads.size(), 70u);  // the filter kept running while the grid moved
 }
 
 TEST_F(ComponentTest, AnOverdueChunkIsAwaitedForAtMostTheGrace) {

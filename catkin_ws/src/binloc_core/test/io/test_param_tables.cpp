@@ -141,9 +141,8 @@ TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   EXPECT_EQ(ControllerParams::table().names(),
             (std::vector<std::string>{
                 "strategy", "period", "base", "limits.max_linear_speed", "limits.max_linear_accel",
-                "limits.max_yaw_rate", "limits.max_yaw_accel", "limits.max_base_yaw_rate", "limits.neck_min",
-                "limits.neck_max", "limits.max_neck_speed", "limits.neck_centering_gain", "use_most_probable",
-                "itd.head_radius", "itd.speed_of_sound", "itd.frequency_factor", "itd.two_path_length", "itd_noise_std",
+                "limits.max_yaw_rate", "limits.max_yaw_accel", "limits.max_base_yaw_rate",
+                "limits.neck_centering_gain", "use_most_probable", "itd_noise_std",
                 "ukf_alpha", "ukf_beta", "ukf_kappa", "keep_out_radius", "keep_out_min_weight", "rotation_rate",
                 "circular_speed", "circular_facing_gain", "horizon_steps", "horizon_segments", "horizon_max_hypotheses",
                 "horizon_refine_iterations", "measurements_per_step"}));
@@ -168,12 +167,11 @@ TEST(ParamTables, RefusalsReadAsTheyShould) {
             "filter: need range_min < range_max: lower range_min below 5 m");
   EXPECT_EQ(refusal<LikelihoodParams>(YAML::Load("window: hamming")),
             "parameter 'likelihood.window': 'hamming' is not one of: hann, rectangular");
-  EXPECT_EQ(refusal<ControllerParams>(YAML::Load("itd: {head_radius: 0.5}")),
-            "controller.itd.head_radius must be in (0.02, 0.3) m (got 0.5)");
+  EXPECT_EQ(refusal<ControllerParams>(YAML::Load("use_most_probable: maybe")),
+            "parameter 'controller.use_most_probable': cannot read 'maybe' as true or false");
   EXPECT_EQ(refusal<ControllerParams>(YAML::Load("limits: {max_speed: 1}")),
             "parameter section 'controller.limits': unknown key 'max_speed' (known: max_linear_speed, "
-            "max_linear_accel, max_yaw_rate, max_yaw_accel, max_base_yaw_rate, neck_min, neck_max, max_neck_speed, "
-            "neck_centering_gain)");
+            "max_linear_accel, max_yaw_rate, max_yaw_accel, max_base_yaw_rate, neck_centering_gain)");
   EXPECT_EQ(refusal<ControllerParams>(YAML::Load("limits: 3")), "parameter section 'controller.limits' must be a map");
 }
 
@@ -184,7 +182,8 @@ TEST(ParamTables, TheParameterFileReferenceIsTheTables) {
       "The sections of `binloc_replay --params FILE.yaml` and of the component's `~params`, generated from the\n"
       "parameter tables (`table()` of LikelihoodParams, FilterParams and ControllerParams): rerun\n"
       "`BINLOC_UPDATE_PARAMS_DOC=1 test_io --gtest_filter=ParamTables.TheParameterFileReferenceIsTheTables`\n"
-      "after changing a table. A dotted key sits in a nested map (`limits: {max_linear_speed: 0.2}`).\n\n"
+      "after changing a table. A dotted key sits in a nested map (`limits: {max_linear_speed: 0.2}`).\n"
+      "`controller.joints` is a list of {name, axis, min, max, max_speed} (the head's joints, joints.h).\n\n"
       "## likelihood\n\n" + header + LikelihoodParams::table().markdown(LikelihoodParams()) +
       "\n## filter\n\n" + header + FilterParams::table().markdown(FilterParams()) +
       "\n## controller\n\n" + header + ControllerParams::table().markdown(ControllerParams());
