@@ -22,12 +22,13 @@
 #include <atomic>
 #include <deque>
 #include <lcm/lcm-cpp.hpp>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "binloc/component/component.h"
+#include "binloc/component/diagnostics.h"
+#include "binloc/component/goal_book.h"
 #include "binloc/component/publish_timing.h"
 #include "port_messages.h"
 
@@ -63,11 +64,8 @@ class BinlocNodelet : public nodelet::Nodelet {
   void finishGoal(const binloc::component::ActivityEvent& event);
   void publishNeckLcm();
 
-  // diagnostics
-  void diagnoseTask(diagnostic_updater::DiagnosticStatusWrapper& status, std::size_t task);
-  void diagnoseInputs(diagnostic_updater::DiagnosticStatusWrapper& status);
+  // diagnostics (the others are the component's policy, diagnostics.h)
   void diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status);
-  void diagnoseBadNumbers(diagnostic_updater::DiagnosticStatusWrapper& status);
 
   std::unique_ptr<binloc::component::Component> component_;
   Frames frames_;
@@ -84,10 +82,9 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   double last_pose_stamp_ = 0.0;
 
-  // goals: instance id -> handle (goal callbacks and the publisher thread)
+  // goals (goal callbacks and the publisher thread; the mutex spans localize() and accept())
   std::mutex goals_mutex_;
-  std::map<std::uint32_t, Server::GoalHandle> goals_;
-  std::map<std::uint32_t, std::string> cancel_reasons_;
+  binloc::component::GoalBook<Server::GoalHandle> goals_;
 
   // joint input (joint_states of the head's joints, controller.joints, and the drive's diagnostics)
   std::vector<std::string> joint_names_;
@@ -106,7 +103,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::atomic<bool> running_{false};
   std::deque<binloc::Pose2> head_path_;
   binloc::component::StatePort last_state_;
-  std::uint64_t bad_numbers_reported_ = 0, rejections_reported_ = 0;  // at the last diagnostics report
+  binloc::component::BadNumberReport bad_numbers_;
   binloc::component::PublishTiming timing_;
 };
 

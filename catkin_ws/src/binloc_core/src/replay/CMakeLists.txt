@@ -2,7 +2,7 @@
 # binloc_replay CLI (design.md section 6).
 add_library(binloc_replay trajectory.cpp offline_pipeline.cpp)
 target_link_libraries(binloc_replay PUBLIC binloc_pipeline binloc_filter binloc_likelihood binloc_hrtf binloc_common
-  binloc_control PRIVATE binloc_io)
+  binloc_control)
 
 # The CLI reads bags too (--bag): its bag_recording.cpp is the only ROS code here (rosbag, tf2).
 # Without ROS it is built with bag_recording_without_ros.cpp, whose --bag names the ROS build.
@@ -16,7 +16,7 @@ else()
   add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
     ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording_without_ros.cpp)
 endif()
-target_link_libraries(binloc_replay_cli binloc_replay binloc_io)
+target_link_libraries(binloc_replay_cli binloc_replay binloc_io_params)
 set_target_properties(binloc_replay_cli PROPERTIES OUTPUT_NAME binloc_replay
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 install(TARGETS binloc_replay_cli RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "binloc/control/controller_params_yaml.h"
-#include "binloc/filter/filter_params_yaml.h"
 #include "binloc/io/yaml_params.h"
 
 namespace binloc {
@@ -123,8 +122,8 @@ Scenario parse(const YAML::Node& root, const std::filesystem::path& path) {
     s.initial_neck = deg2rad(neck);
   }
   if (has(root, "kinematics")) readKinematics(root["kinematics"], s.kinematics);
-  if (has(root, "likelihood")) s.likelihood = likelihoodParamsFromYaml(root["likelihood"], s.likelihood);
-  if (has(root, "filter")) s.filter = filterParamsFromYaml(root["filter"], s.filter);
+  if (has(root, "likelihood")) readParams(root["likelihood"], LikelihoodParams::table(), s.likelihood);
+  if (has(root, "filter")) readParams(root["filter"], FilterParams::table(), s.filter);
   // The robot's limits and joints bind both the controller and the simulated drives: top-level
   // sections.
   YAML::Node controller = has(root, "controller") ? YAML::Clone(root["controller"]) : YAML::Node(YAML::NodeType::Map);

@@ -57,6 +57,27 @@ struct ComponentOptions {
   /// chunk and the tasks' accounts. Tests that step the tasks themselves pass a scripted clock;
   /// the thread of start() sleeps on CLOCK_MONOTONIC, so it needs this one.
   std::int64_t (*clock)() = rt::monotonicNowNs;
+  /// s: the control task's period (filter_period_ns x control_multiple).
+  double controlPeriod() const;
+  /// "" when the options are consistent and `controller_period` (the controller's
+  /// `controller.period`, s) is the control task's period; else a line naming the parameter,
+  /// both values and the remedy.
+  std::string validate(double controller_period) const;
+};
+
+/// What the reader of an out port may do: take the newest value and look at it (the writer's
+/// side, back() and publish(), belongs to the tasks).
+template <class T>
+class PortReader {
+ public:
+  explicit PortReader(rt::LatestValue<T>& port) : port_(port) {}
+  /// Takes the newest value if one was published since; whether front() changed.
+  bool fetch() { return port_.fetch(); }
+  /// The value taken by the last successful fetch().
+  const T& front() const { return port_.front(); }
+
+ private:
+  rt::LatestValue<T>& port_;
 };
 
 class Component : private ActivityCodels {
@@ -97,10 +118,10 @@ class Component : private ActivityCodels {
   /// Waits until the tasks have written the ports (a cycle ended) or `timeout_ns` of
   /// CLOCK_MONOTONIC passed.
   bool waitForCycle(std::int64_t timeout_ns);
-  rt::LatestValue<LikelihoodPort>& likelihoodPort() { return likelihood_; }
-  rt::LatestValue<PosteriorPort>& posteriorPort() { return posterior_; }
-  rt::LatestValue<CommandPort>& commandPort() { return command_; }
-  rt::LatestValue<StatePort>& statePort() { return state_; }
+  PortReader<LikelihoodPort> likelihoodPort() { return PortReader<LikelihoodPort>(likelihood_); }
+  PortReader<PosteriorPort> posteriorPort() { return PortReader<PosteriorPort>(posterior_); }
+  PortReader<CommandPort> commandPort() { return PortReader<CommandPort>(command_); }
+  PortReader<StatePort> statePort() { return PortReader<StatePort>(state_); }
   bool nextEvent(ActivityEvent& event) { return events_.tryPop(event); }
 
   // ---- task bodies, public so that tests step the component without the thread ----

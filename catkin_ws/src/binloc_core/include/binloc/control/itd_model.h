@@ -25,6 +25,7 @@
 #include <string>
 #include <unsupported/Eigen/AutoDiff>
 
+#include "binloc/common/param_table.h"
 #include "binloc/rt/angles.h"
 
 namespace binloc {
@@ -51,6 +52,8 @@ struct ItdModelParams {
 
   /// Empty when valid, otherwise one line naming every bad parameter.
   std::string validate() const;
+  /// The `itd` map of the `controller` section.
+  static const ParamTable<ItdModelParams>& table();
 };
 
 class ItdModel {
