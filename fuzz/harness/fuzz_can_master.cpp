@@ -1,6 +1,6 @@
 // CAN frame handling in the CiA 402 master: arbitrary frames from a rogue node on the simulated
 // bus (SDO replies, EMCY, PDOs, heartbeats with wrong lengths and ids, error frames) while the
-// master talks to a healthy simulated drive. The master must keep its invariants: finite joint
+// master talks to a healthy simulated drive over its CanopenNetwork. The master must keep its invariants: finite joint
 // state, a one-line fault text, and no crash or hang.
 #include <unistd.h>
 
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "binloc_drivers/can/can_bus.h"
+#include "binloc_drivers/can/canopen_network.h"
 #include "binloc_drivers/can/neck_drive_master.h"
 #include "binloc_drivers/can/sim_can_bus.h"
 #include "binloc_drivers/can/sim_drive.h"
@@ -26,9 +27,10 @@ struct Rig {
     canopen::SimDriveConfig dc;
     dc.bus_url = "sim:" + path;
     drive = std::make_unique<canopen::SimDrive>(dc);
-    canopen::NeckDriveConfig mc;
-    mc.bus_url = "sim:" + path;
-    master = std::make_unique<canopen::NeckDriveMaster>(mc);
+    canopen::CanopenNetworkConfig nc;
+    nc.bus_url = "sim:" + path;
+    network = std::make_unique<canopen::CanopenNetwork>(nc);
+    master = &network->addDrive(canopen::NeckDriveConfig());
     rogue = can::CanBus::open("sim:" + path);
     master->enable();
   }
@@ -37,13 +39,14 @@ struct Rig {
     for (int i = 0; i < steps; ++i) {
       now += 0.01;
       drive->step(now);
-      master->step(now);
+      network->step(now);
     }
   }
   std::string path;
   can::SimCanBus bus;
   std::unique_ptr<canopen::SimDrive> drive;
-  std::unique_ptr<canopen::NeckDriveMaster> master;
+  std::unique_ptr<canopen::CanopenNetwork> network;
+  canopen::NeckDriveMaster* master = nullptr;
   std::unique_ptr<can::CanBus> rogue;
   double now = 0.0;
 };

@@ -25,7 +25,7 @@ Status taskStatus(const StatePort& state, std::size_t task) {
     status.message = "task not running yet";
     return status;
   }
-  const TaskStats& t = state.tasks[task];
+  const rt::TaskStats& t = state.tasks[task];
   if (t.deadline_misses > 0) {
     status.level = Level::warn;
     status.message = printed(t.deadline_misses) + " deadline misses in " + printed(t.cycles) + " runs";
