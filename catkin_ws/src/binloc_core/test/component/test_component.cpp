@@ -124,7 +124,7 @@ struct CanPublish<R, std::void_t<decltype(std::declval<R&>().publish()), decltyp
 
 TEST_F(ComponentTest, ReadersOfThePortsCanOnlyFetchAndLook) {
   static_assert(!CanPublish<PortReader<LikelihoodPort>>::value, "a reader must not write a port");
-  static_assert(CanPublish<LatestValue<LikelihoodPort>>::value, "the detector sees the writer's side");
+  static_assert(CanPublish<rt::LatestValue<LikelihoodPort>>::value, "the detector sees the writer's side");
   static_assert(std::is_same<decltype(component->posteriorPort().front()), const PosteriorPort&>::value,
                 "front() is a read-only view");
   EXPECT_FALSE(component->posteriorPort().fetch()) << "nothing published before the first cycle";
