@@ -45,9 +45,10 @@
   <arg name="neck_z" default="1.2" doc="m, height of the head above the base (for rviz only)"/>
   <arg name="realtime_priority" default="20" doc="SCHED_FIFO priority of the audio capture and CAN master
        threads and of the simulated hardware (0: normal scheduling; refused without the privilege: warns, goes on)"/>
-  <arg name="neck_sync_period" default="0.02" doc="s; CANopen SYNC period of the neck (the drive faults after
-       3 missed SYNCs). The simulated bus forwards frames in user space on a shared machine: 50 Hz
-       leaves it 60 ms, and is plenty for a neck commanded at 10 Hz; the driver's default is 10 ms."/>
+  <arg name="neck_sync_period" default="0.02" doc="s; CANopen SYNC period of the neck. The simulated bus forwards
+       frames in user space on a shared machine: 50 Hz is plenty for a neck commanded at 10 Hz; the
+       driver's default is 10 ms. (The drive stops by itself when the master's heartbeat is missing
+       for its consumer time, as CiA 301 says, not on missed SYNCs.)"/>
   <!-- this run's own fake card and CAN socket, so that parallel runs do not share them -->
   <arg name="shm" default="/$(anon binloc_sim_card)"/>
   <arg name="can_socket" default="/tmp/$(anon binloc_sim_can).sock"/>
