@@ -1,9 +1,11 @@
 #!/bin/bash
-# Builds and runs every test (gtest, rostest, Python) in a private network namespace, the fuzz
-# smoke and the build without ROS (noros.sh), then gives the verdict with catkin_test_results
+# Checks the C++ style, builds and runs every test (gtest, rostest, Python) in a private network
+# namespace, the fuzz smoke and the build without ROS (noros.sh), then gives the verdict with catkin_test_results
 # (non-zero on any failure).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
+format_status=0
+"$here/check_format.sh" || format_status=$?
 "$here/build.sh"
 "$here/build.sh" tests
 . "$here/env.sh"
@@ -20,5 +22,6 @@ noros_status=0
 "$here/noros.sh" || noros_status=$?
 echo
 catkin_test_results --verbose "$BINLOC_BUILD/test_results" | tail -n 40
+[ "$format_status" = 0 ] || { echo "C++ style check failed: run scripts/check_format.sh --fix"; exit 1; }
 [ "$fuzz_status" = 0 ] || { echo "fuzz smoke failed (exit $fuzz_status): see build/fuzz/*.log"; exit 1; }
 [ "$noros_status" = 0 ] || { echo "the build without ROS failed (exit $noros_status): see build/noros/*.log"; exit 1; }

@@ -50,10 +50,17 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     for (uint32_t i = 0; i < 2 * chunk->frames; ++i) {
       const uint8_t b = pos < size ? data[pos++] : 0;
       switch (c.fill % 4) {
-        case 0: chunk->samples[i] = (static_cast<int>(b) - 128) / 128.0f; break;
-        case 1: chunk->samples[i] = b % 7 == 0 ? NAN : 0.1f; break;
-        case 2: chunk->samples[i] = b % 5 == 0 ? INFINITY : -0.2f; break;
-        default: chunk->samples[i] = 0.0f;
+        case 0:
+          chunk->samples[i] = (static_cast<int>(b) - 128) / 128.0f;
+          break;
+        case 1:
+          chunk->samples[i] = b % 7 == 0 ? NAN : 0.1f;
+          break;
+        case 2:
+          chunk->samples[i] = b % 5 == 0 ? INFINITY : -0.2f;
+          break;
+        default:
+          chunk->samples[i] = 0.0f;
       }
     }
     binloc::component::Exception gap;

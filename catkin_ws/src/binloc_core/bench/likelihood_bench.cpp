@@ -78,12 +78,14 @@ double crbAzimuthDeg(double azimuth_deg, double distance, const BandNoiseSource&
   double fisher = 0.0;
   for (size_t k = lo; k <= hi; ++k) {
     const double f = k * df, s = src.spectralDensity(f) / (distance * distance);
-    const double snr_l = s * std::norm(hb.left[k - lo]) / noise_density, snr_r = s * std::norm(hb.right[k - lo]) / noise_density;
+    const double snr_l = s * std::norm(hb.left[k - lo]) / noise_density,
+                 snr_r = s * std::norm(hb.right[k - lo]) / noise_density;
     fisher += std::pow(2.0 * kPi * f, 2) * snr_l * snr_r / (1.0 + snr_l + snr_r) * df;
   }
   fisher *= 2.0 * p.window_s;
-  const double slope = (h.itd(h.nearestIndex(deg2rad(azimuth_deg + 2))) - h.itd(h.nearestIndex(deg2rad(azimuth_deg - 2)))) /
-                       deg2rad(4.0);  // s/rad
+  const double slope =
+      (h.itd(h.nearestIndex(deg2rad(azimuth_deg + 2))) - h.itd(h.nearestIndex(deg2rad(azimuth_deg - 2)))) /
+      deg2rad(4.0);  // s/rad
   return rad2deg(1.0 / std::sqrt(fisher) / std::abs(slope));
 }
 
@@ -103,7 +105,8 @@ void BM_AzimuthSpread(benchmark::State& state) {
   for (auto _ : state) {
     ren.render(p, p, x.data(), est.windowFrames());
     const WindowResult& r = est.process(x.data(), est.windowFrames());
-    const double e = std::min(std::abs(angleDiff(r.best_azimuth, truth)), std::abs(angleDiff(r.best_azimuth, frontBackMirror(truth))));
+    const double e = std::min(std::abs(angleDiff(r.best_azimuth, truth)),
+                              std::abs(angleDiff(r.best_azimuth, frontBackMirror(truth))));
     se += e * e;
     ++n;
   }
@@ -111,9 +114,9 @@ void BM_AzimuthSpread(benchmark::State& state) {
   state.counters["rms_deg"] = rms;
   state.counters["crb_deg"] = crb;
   state.counters["ratio"] = rms / crb;
-  const double full = rad2deg(azimuthCrb(kemar(), truth, [&reference](double f) { return reference.spectralDensity(f); },
-                                         2.0 * ren.noiseStd() * ren.noiseStd() / fs, est.windowFrames() / fs,
-                                         params.band_low_hz, params.band_high_hz));
+  const double full = rad2deg(azimuthCrb(
+      kemar(), truth, [&reference](double f) { return reference.spectralDensity(f); },
+      2.0 * ren.noiseStd() * ren.noiseStd() / fs, est.windowFrames() / fs, params.band_low_hz, params.band_high_hz));
   state.counters["crb_full_deg"] = full;
   state.counters["ratio_full"] = rms / full;
 }

@@ -24,9 +24,7 @@ namespace {
 
 constexpr double kDuration = 60.0;
 
-Pose2 head(double t) {
-  return {0.3 * std::sin(0.2 * t), 0.5 * std::sin(0.1 * t), 0.8 * std::sin(0.5 * t)};
-}
+Pose2 head(double t) { return {0.3 * std::sin(0.2 * t), 0.5 * std::sin(0.1 * t), 0.8 * std::sin(0.5 * t)}; }
 
 const binloc::testing::Recording& recording() {
   static const auto rec = binloc::testing::renderRecording(Eigen::Vector2d(1.5, 2.0), head, kDuration, 77);
@@ -75,7 +73,8 @@ void BM_ReplayCliRealTimeFactor(benchmark::State& state) {
       csv << rec.trajectory.time(i) << ',' << rec.trajectory.pose(i).x << ',' << rec.trajectory.pose(i).y << ','
           << rec.trajectory.pose(i).yaw << '\n';
   }
-  const std::string command = std::string(BINLOC_REPLAY_EXE) + " --wav " + wav + " --trajectory " + traj + " --out " + out;
+  const std::string command =
+      std::string(BINLOC_REPLAY_EXE) + " --wav " + wav + " --trajectory " + traj + " --out " + out;
   const double cpu_before = childCpuSeconds();
   for (auto _ : state)
     if (std::system(command.c_str()) != 0) state.SkipWithError("binloc_replay failed");
@@ -87,7 +86,12 @@ void BM_ReplayCliRealTimeFactor(benchmark::State& state) {
   std::remove(traj.c_str());
   std::remove(out.c_str());
 }
-BENCHMARK(BM_ReplayCliRealTimeFactor)->Arg(44100)->Arg(48000)->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK(BM_ReplayCliRealTimeFactor)
+    ->Arg(44100)
+    ->Arg(48000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3)
+    ->UseRealTime();
 
 }  // namespace
 

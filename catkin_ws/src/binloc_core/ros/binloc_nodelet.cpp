@@ -150,8 +150,8 @@ void BinlocNodelet::onInit() {
   strategy_srv_ = nh.advertiseService("set_strategy", &BinlocNodelet::setStrategyService, this);
   param_srv_ = nh.advertiseService("set_param", &BinlocNodelet::setParamService, this);
   server_ = std::make_unique<Server>(
-      nh, "localize", [this](Server::GoalHandle g) { goalCallback(g); }, [this](Server::GoalHandle g) { cancelCallback(g); },
-      false);
+      nh, "localize", [this](Server::GoalHandle g) { goalCallback(g); },
+      [this](Server::GoalHandle g) { cancelCallback(g); }, false);
   server_->start();
 
   diagnostics_ = std::make_unique<diagnostic_updater::Updater>(nh, pnh, getName());
@@ -178,7 +178,8 @@ void BinlocNodelet::onInit() {
   });
   component_->start(rt, [this](const RealtimeStatus& status) {
     // On the task thread, once, before the first cycle: the warnings are not in the periodic path.
-    if (!status.warnings.empty()) NODELET_WARN("binloc: real-time request not granted, continuing: %s", status.warnings.c_str());
+    if (!status.warnings.empty())
+      NODELET_WARN("binloc: real-time request not granted, continuing: %s", status.warnings.c_str());
   });
   NODELET_INFO("binloc: started (window %zu frames at %.0f Hz, strategy %s, LCM mirror %s)",
                maths.likelihood.window_s > 0 ? static_cast<std::size_t>(maths.likelihood.window_s * sample_rate_) : 0,
@@ -191,18 +192,24 @@ void BinlocNodelet::audioCallback(const binloc_msgs::BinauralAudio::ConstPtr& ms
   const std::int64_t arrival = monotonicNowNs();
   const std::size_t frames = msg->channel_count ? msg->samples.size() / msg->channel_count : 0;
   if (msg->channel_count != 2 || msg->samples.size() % 2 != 0) {
-    NODELET_ERROR_THROTTLE(5.0, "binloc: audio has %u channels and %zu samples; the component needs 2 channels "
-                           "(left, right) interleaved; chunk ignored", msg->channel_count, msg->samples.size());
+    NODELET_ERROR_THROTTLE(5.0,
+                           "binloc: audio has %u channels and %zu samples; the component needs 2 channels "
+                           "(left, right) interleaved; chunk ignored",
+                           msg->channel_count, msg->samples.size());
     return;
   }
   if (std::abs(msg->sample_rate - sample_rate_) > 1e-6 * sample_rate_) {
-    NODELET_ERROR_THROTTLE(5.0, "binloc: audio at %.1f Hz but the component runs at %.1f Hz: set its sample_rate "
-                           "parameter to the capture rate; chunk ignored", msg->sample_rate, sample_rate_);
+    NODELET_ERROR_THROTTLE(5.0,
+                           "binloc: audio at %.1f Hz but the component runs at %.1f Hz: set its sample_rate "
+                           "parameter to the capture rate; chunk ignored",
+                           msg->sample_rate, sample_rate_);
     return;
   }
   if (frames > AudioChunk::kMaxFrames) {
-    NODELET_ERROR_THROTTLE(5.0, "binloc: audio chunk of %zu frames exceeds the component's %zu; use shorter "
-                           "chunks; chunk ignored", frames, AudioChunk::kMaxFrames);
+    NODELET_ERROR_THROTTLE(5.0,
+                           "binloc: audio chunk of %zu frames exceeds the component's %zu; use shorter "
+                           "chunks; chunk ignored",
+                           frames, AudioChunk::kMaxFrames);
     return;
   }
   AudioChunk* slot = component_->beginAudio();
@@ -331,7 +338,8 @@ bool BinlocNodelet::resetService(binloc_msgs::Reset::Request&, binloc_msgs::Rese
   return true;
 }
 
-bool BinlocNodelet::setStrategyService(binloc_msgs::SetStrategy::Request& req, binloc_msgs::SetStrategy::Response& res) {
+bool BinlocNodelet::setStrategyService(binloc_msgs::SetStrategy::Request& req,
+                                       binloc_msgs::SetStrategy::Response& res) {
   Attributes a = component_->attributes();
   std::string error;
   if (setStrategyName(a, req.strategy, error)) error = component_->setAttributes(a);

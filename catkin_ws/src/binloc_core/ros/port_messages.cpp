@@ -25,8 +25,7 @@ geometry_msgs::Quaternion yawQuaternion(double yaw) {
   return out;
 }
 
-visualization_msgs::Marker marker(const std::string& frame, const ros::Time& stamp, const char* ns, int id,
-                                  int type) {
+visualization_msgs::Marker marker(const std::string& frame, const ros::Time& stamp, const char* ns, int id, int type) {
   visualization_msgs::Marker m;
   m.header.frame_id = frame;
   m.header.stamp = stamp;

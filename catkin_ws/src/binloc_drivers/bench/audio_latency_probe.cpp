@@ -109,13 +109,18 @@ int main(int argc, char** argv) {
   ros::AsyncSpinner spinner(2);
   spinner.start();
   // Settle: wait for audio, then one more second (the card's start, the first reopen attempts).
-  while (ros::ok() && [] { std::lock_guard<std::mutex> l(g_mutex); return g_chunks == 0; }()) ros::WallDuration(0.1).sleep();
+  while (ros::ok() && [] {
+    std::lock_guard<std::mutex> l(g_mutex);
+    return g_chunks == 0;
+  }())
+    ros::WallDuration(0.1).sleep();
   ros::WallDuration(1.0).sleep();
   const int manager_pid = pidOf(manager);
   binloc_drivers::audio::FakeAudioRingReader card;
   std::string why;
   const int producer_pid = card.open(shm, &why) == 0 ? card.header().producer_pid : -1;
-  if (manager_pid < 0 || producer_pid < 0) printf("warning: no pid for the manager or the producer (%s)\n", why.c_str());
+  if (manager_pid < 0 || producer_pid < 0)
+    printf("warning: no pid for the manager or the producer (%s)\n", why.c_str());
   {
     std::lock_guard<std::mutex> lock(g_mutex);
     g_latency_ms.clear();
@@ -144,9 +149,12 @@ int main(int argc, char** argv) {
   printf("capture -> publish (in the nodelet, last 1000 chunks): p50 %s ms, p99 %s ms\n", g_p50.c_str(), g_p99.c_str());
   printf("capture -> remote subscriber (TCPROS, all chunks): p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
          percentile(latency_ms, 0.5), percentile(latency_ms, 0.99), percentile(latency_ms, 1.0));
-  printf("CPU over the window (%% of one core): nodelet manager (capture + probe nodelets) %.2f %%, "
-         "fake card producer %.2f %%\n", 100.0 * (m1 - m0) / wall, 100.0 * (p1 - p0) / wall);
+  printf(
+      "CPU over the window (%% of one core): nodelet manager (capture + probe nodelets) %.2f %%, "
+      "fake card producer %.2f %%\n",
+      100.0 * (m1 - m0) / wall, 100.0 * (p1 - p0) / wall);
   double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) == 3) printf("machine load average during the run: %.2f (%ld cores)\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
+  if (getloadavg(load, 3) == 3)
+    printf("machine load average during the run: %.2f (%ld cores)\n", load[0], sysconf(_SC_NPROCESSORS_ONLN));
   return 0;
 }

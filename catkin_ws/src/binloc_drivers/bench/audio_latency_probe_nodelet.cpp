@@ -37,9 +37,10 @@ class AudioLatencyProbeNodelet : public nodelet::Nodelet {
     latency_ms_.push_back((now - last).toSec() * 1e3);
     if ((ros::WallTime::now() - start_).toSec() < duration_) return;
     done_ = true;
-    printf("capture -> nodelet in the same manager (zero copy, all %zu chunks): p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
-           latency_ms_.size(), binloc::rt::percentile(latency_ms_, 0.5), binloc::rt::percentile(latency_ms_, 0.99),
-           binloc::rt::percentile(latency_ms_, 1.0));
+    printf(
+        "capture -> nodelet in the same manager (zero copy, all %zu chunks): p50 %.3f ms, p99 %.3f ms, max %.3f ms\n",
+        latency_ms_.size(), binloc::rt::percentile(latency_ms_, 0.5), binloc::rt::percentile(latency_ms_, 0.99),
+        binloc::rt::percentile(latency_ms_, 1.0));
     fflush(stdout);
   }
 

@@ -59,9 +59,12 @@ int main(int argc, char** argv) {
   int rt = 0;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
-    if (a == "--seconds") seconds = std::atof(argv[i + 1]);
-    else if (a == "--sync-ms") sync_ms = std::atof(argv[i + 1]);
-    else if (a == "--rt") rt = std::atoi(argv[i + 1]);
+    if (a == "--seconds")
+      seconds = std::atof(argv[i + 1]);
+    else if (a == "--sync-ms")
+      sync_ms = std::atof(argv[i + 1]);
+    else if (a == "--rt")
+      rt = std::atoi(argv[i + 1]);
     else {
       std::fprintf(stderr, "usage: binloc_can_bench [--seconds S] [--sync-ms P] [--rt PRIORITY]\n");
       return 2;
@@ -164,16 +167,16 @@ int main(int argc, char** argv) {
   sync_loop.stop();
   drive_loop.stop();
   bus.stop();
-  std::printf("{\"seconds\": %.1f, \"sync_ms\": %.1f, \"rt_priority\": %d, \"commands\": %zu, \"matched\": %zu, "
-              "\"latency_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
-              "\"sync_jitter_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, \"syncs\": %zu, "
-              "\"wakeup_late_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
-              "\"final_drive_state\": \"%s\", \"emcy\": %llu, \"last_emcy\": \"%s\"}\n",
-              seconds, sync_ms, rt, sent.size(), latencies.size(), 1e3 * percentile(latencies, 0.5),
-              1e3 * percentile(latencies, 0.99), 1e3 * percentile(latencies, 1.0), 1e3 * percentile(jitter, 0.5),
-              1e3 * percentile(jitter, 0.99), 1e3 * percentile(jitter, 1.0), jitter.size() + 1,
-              1e3 * percentile(late, 0.5), 1e3 * percentile(late, 0.99), 1e3 * percentile(late, 1.0),
-              canopen::cia402::stateName(final_status.drive_state),
-              static_cast<unsigned long long>(final_status.emcy_count), final_status.last_emcy.c_str());
+  std::printf(
+      "{\"seconds\": %.1f, \"sync_ms\": %.1f, \"rt_priority\": %d, \"commands\": %zu, \"matched\": %zu, "
+      "\"latency_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
+      "\"sync_jitter_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, \"syncs\": %zu, "
+      "\"wakeup_late_ms\": {\"p50\": %.3f, \"p99\": %.3f, \"max\": %.3f}, "
+      "\"final_drive_state\": \"%s\", \"emcy\": %llu, \"last_emcy\": \"%s\"}\n",
+      seconds, sync_ms, rt, sent.size(), latencies.size(), 1e3 * percentile(latencies, 0.5),
+      1e3 * percentile(latencies, 0.99), 1e3 * percentile(latencies, 1.0), 1e3 * percentile(jitter, 0.5),
+      1e3 * percentile(jitter, 0.99), 1e3 * percentile(jitter, 1.0), jitter.size() + 1, 1e3 * percentile(late, 0.5),
+      1e3 * percentile(late, 0.99), 1e3 * percentile(late, 1.0), canopen::cia402::stateName(final_status.drive_state),
+      static_cast<unsigned long long>(final_status.emcy_count), final_status.last_emcy.c_str());
   return 0;
 }

@@ -175,7 +175,8 @@ TEST(LcmRoundTrip, Posterior) {
   a.mean_x = {1.0, -1.0};
   a.mean_y = {0.5, 0.5};
   a.cov = {{0.1, 0.0, 0.0, 0.1}, {0.2, 0.01, 0.01, 0.3}};
-  a.mean[0] = 0.4; a.mean[1] = 0.5;
+  a.mean[0] = 0.4;
+  a.mean[1] = 0.5;
   for (int i = 0; i < 4; ++i) a.covariance[i] = 0.1 * i;
   a.entropy = 0.9;
   a.azimuth = 0.89;
@@ -221,7 +222,9 @@ TEST(LcmRoundTrip, Posterior) {
 TEST(LcmRoundTrip, CommandAndNeck) {
   binloc_lcm::motion_command_t c;
   c.utime = 5;
-  c.base_vx = 0.1; c.base_vy = -0.2; c.base_wz = 0.3;
+  c.base_vx = 0.1;
+  c.base_vy = -0.2;
+  c.base_wz = 0.3;
   c.joint_count = 2;
   c.joint_name = {"pan", "tilt"};
   c.joint_velocity = {-0.4, 0.0};
@@ -233,8 +236,13 @@ TEST(LcmRoundTrip, CommandAndNeck) {
   EXPECT_EQ(d.strategy, "info_gradient");
 
   binloc_lcm::neck_state_t n;
-  n.utime = 6; n.joint_count = 1; n.name = {"neck_joint"}; n.position = {0.5}; n.velocity = {-0.1};
-  n.drive_state = "OPERATION_ENABLED"; n.fault = false;
+  n.utime = 6;
+  n.joint_count = 1;
+  n.name = {"neck_joint"};
+  n.position = {0.5};
+  n.velocity = {-0.1};
+  n.drive_state = "OPERATION_ENABLED";
+  n.fault = false;
   const auto m = lcmRoundTrip(n);
   EXPECT_EQ(m.name, n.name);
   EXPECT_EQ(m.position, n.position);
@@ -258,8 +266,13 @@ TEST(RosRoundTrip, NeckCommandCarriesOneEntryPerJoint) {
 
 TEST(LcmRoundTrip, TruncatedBufferIsRejected) {
   binloc_lcm::neck_state_t n;
-  n.utime = 6; n.joint_count = 1; n.name = {"neck_joint"}; n.position = {0.5}; n.velocity = {-0.1};
-  n.drive_state = "FAULT"; n.fault = true;
+  n.utime = 6;
+  n.joint_count = 1;
+  n.name = {"neck_joint"};
+  n.position = {0.5};
+  n.velocity = {-0.1};
+  n.drive_state = "FAULT";
+  n.fault = true;
   std::vector<uint8_t> buffer(n.getEncodedSize());
   n.encode(buffer.data(), 0, buffer.size());
   binloc_lcm::neck_state_t out;

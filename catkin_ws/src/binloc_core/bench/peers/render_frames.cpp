@@ -49,16 +49,23 @@ Options parse(int argc, char** argv) {
     const std::string arg = argv[i];
     if (i + 1 >= argc) throw std::invalid_argument(arg + " needs a value");
     const std::string v = argv[++i];
-    if (arg == "--source") o.source = v;
-    else if (arg == "--out") o.out = v;
-    else if (arg == "--snr") o.snr_db = std::stod(v);
-    else if (arg == "--windows") o.windows = std::stoi(v);
-    else if (arg == "--distance") o.distance = std::stod(v);
-    else if (arg == "--seed") o.seed = std::stoul(v);
+    if (arg == "--source")
+      o.source = v;
+    else if (arg == "--out")
+      o.out = v;
+    else if (arg == "--snr")
+      o.snr_db = std::stod(v);
+    else if (arg == "--windows")
+      o.windows = std::stoi(v);
+    else if (arg == "--distance")
+      o.distance = std::stod(v);
+    else if (arg == "--seed")
+      o.seed = std::stoul(v);
     else if (arg == "--azimuths") {
       if (std::sscanf(v.c_str(), "%lf:%lf:%d", &o.first_deg, &o.step_deg, &o.count) != 3)
         throw std::invalid_argument("--azimuths wants FIRST:STEP:COUNT, got '" + v + "'");
-    } else throw std::invalid_argument("unknown argument '" + arg + "'");
+    } else
+      throw std::invalid_argument("unknown argument '" + arg + "'");
   }
   if (o.source.empty() || o.out.empty() || std::isnan(o.snr_db))
     throw std::invalid_argument("--source, --snr and --out are required");
@@ -103,7 +110,8 @@ void run(const Options& o) {
   size_t index = 0;
   for (int a = 0; a < o.count; ++a) {
     const double deg = binloc::rad2deg(binloc::wrapAngle(binloc::deg2rad(o.first_deg + a * o.step_deg)));
-    const Eigen::Vector2d p = o.distance * Eigen::Vector2d(std::cos(binloc::deg2rad(deg)), std::sin(binloc::deg2rad(deg)));
+    const Eigen::Vector2d p =
+        o.distance * Eigen::Vector2d(std::cos(binloc::deg2rad(deg)), std::sin(binloc::deg2rad(deg)));
     // Settling window (crossfade to the new HRIR, filter history): rendered, not written.
     with_noise.render(previous, p, x.data(), window);
     noise_free.render(previous, p, c.data(), window);

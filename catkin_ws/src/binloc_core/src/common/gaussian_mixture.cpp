@@ -26,9 +26,7 @@ Gaussian2 momentMatch(const Mixture& mixture) {
   return {mean, cov};
 }
 
-double entropy(const Eigen::Matrix2d& cov) {
-  return 1.0 + std::log(2.0 * kPi) + 0.5 * std::log(cov.determinant());
-}
+double entropy(const Eigen::Matrix2d& cov) { return 1.0 + std::log(2.0 * kPi) + 0.5 * std::log(cov.determinant()); }
 
 int mostProbable(const Mixture& mixture) {
   int best = -1;

@@ -30,9 +30,12 @@ JointAxis parseJointAxis(const std::string& name) {
 
 const char* jointAxisName(JointAxis axis) {
   switch (axis) {
-    case JointAxis::Yaw: return "yaw";
-    case JointAxis::Pitch: return "pitch";
-    case JointAxis::Roll: return "roll";
+    case JointAxis::Yaw:
+      return "yaw";
+    case JointAxis::Pitch:
+      return "pitch";
+    case JointAxis::Roll:
+      return "roll";
   }
   return "?";
 }
@@ -46,12 +49,14 @@ std::string validateJoints(const std::vector<JointSpec>& joints) {
   for (const JointSpec& j : joints) {
     if (j.name.empty() || j.name.size() >= kJointNameSize || !names.add(j.name.c_str()))
       bad << " joint name '" << j.name << "' (need unique names of 1 to " << kJointNameSize - 1 << " characters)";
-    if (!(j.min < j.max)) bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max << " (need min < max)";
+    if (!(j.min < j.max))
+      bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max << " (need min < max)";
     if (!(j.max_speed > 0.0)) bad << " " << j.name << ".max_speed=" << j.max_speed << " (need > 0)";
     if (j.axis != JointAxis::Yaw) continue;
     ++yaw;
     if (!(j.min < 0.0 && j.max > 0.0))
-      bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max << " (the yaw joint needs min < 0 < max)";
+      bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max
+          << " (the yaw joint needs min < 0 < max)";
   }
   if (yaw != 1) bad << " " << yaw << " yaw joints (need exactly one: the controller turns the head with it)";
   const std::string s = bad.str();

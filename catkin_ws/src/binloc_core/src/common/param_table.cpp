@@ -57,11 +57,16 @@ Bounds open(double lo, double hi) { return make(lo, true, hi, true); }
 
 const char* paramKindName(ParamKind kind) {
   switch (kind) {
-    case ParamKind::real: return "a number";
-    case ParamKind::integer: return "an integer";
-    case ParamKind::boolean: return "true or false";
-    case ParamKind::choice: return "one of the names";
-    case ParamKind::text: return "a string";
+    case ParamKind::real:
+      return "a number";
+    case ParamKind::integer:
+      return "an integer";
+    case ParamKind::boolean:
+      return "true or false";
+    case ParamKind::choice:
+      return "one of the names";
+    case ParamKind::text:
+      return "a string";
   }
   return "?";
 }
@@ -77,7 +82,8 @@ std::string kindRefusal(const std::string& name, double value, ParamKind kind, d
       return "";  // any double is stored; validate() judges it
     case ParamKind::integer:
       if (std::floor(value) == value && value >= lowest && value <= highest) return "";
-      return name + " must be an integer in [" + formatNumber(lowest) + ", " + formatNumber(highest) + "] (got " + formatNumber(value) + ")";
+      return name + " must be an integer in [" + formatNumber(lowest) + ", " + formatNumber(highest) + "] (got " +
+             formatNumber(value) + ")";
     case ParamKind::boolean:
       if (value == 0.0 || value == 1.0) return "";
       return name + " must be 0 or 1 (got " + formatNumber(value) + ")";

@@ -5,20 +5,28 @@ namespace component {
 
 const char* codelStateName(CodelState state) {
   switch (state) {
-    case CodelState::ether: return "ether";
-    case CodelState::start: return "start";
-    case CodelState::exec: return "exec";
-    case CodelState::stop: return "stop";
+    case CodelState::ether:
+      return "ether";
+    case CodelState::start:
+      return "start";
+    case CodelState::exec:
+      return "exec";
+    case CodelState::stop:
+      return "stop";
   }
   return "?";
 }
 
 const char* activityEndName(ActivityEnd end) {
   switch (end) {
-    case ActivityEnd::none: return "none";
-    case ActivityEnd::succeeded: return "succeeded";
-    case ActivityEnd::failed: return "failed";
-    case ActivityEnd::interrupted: return "interrupted";
+    case ActivityEnd::none:
+      return "none";
+    case ActivityEnd::succeeded:
+      return "succeeded";
+    case ActivityEnd::failed:
+      return "failed";
+    case ActivityEnd::interrupted:
+      return "interrupted";
   }
   return "?";
 }

@@ -33,7 +33,8 @@ std::string validate(const Attributes& a, const std::vector<std::string>& strate
   std::vector<std::string> bad;
   bool known = false;
   for (const std::string& s : strategies) known = known || s == a.strategy;
-  if (!known) bad.push_back(std::string("strategy '") + a.strategy + "' is unknown (known: " + joined(strategies) + ")");
+  if (!known)
+    bad.push_back(std::string("strategy '") + a.strategy + "' is unknown (known: " + joined(strategies) + ")");
   for (std::string& p : Attributes::table().problems(a)) bad.push_back(std::move(p));
   return bad.empty() ? "" : "e_bad_param: " + joinProblems(bad);
 }

@@ -29,13 +29,13 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
                   chunk.first_sample_index - end_index_, chunk.first_sample_index);
       } else {
         gap.raise(ExceptionCode::e_audio_gap,
-                  "first_sample_index went back from %" PRIu64 " to %" PRIu64 " (capture restarted?)",
-                  end_index_, chunk.first_sample_index);
+                  "first_sample_index went back from %" PRIu64 " to %" PRIu64 " (capture restarted?)", end_index_,
+                  chunk.first_sample_index);
       }
     } else if (chunk.xrun_count > xruns_) {
       contiguous = false;
-      gap.raise(ExceptionCode::e_audio_gap, "device xrun count rose from %u to %u at sample index %" PRIu64,
-                xruns_, chunk.xrun_count, chunk.first_sample_index);
+      gap.raise(ExceptionCode::e_audio_gap, "device xrun count rose from %u to %u at sample index %" PRIu64, xruns_,
+                chunk.xrun_count, chunk.first_sample_index);
     }
   }
   if (!contiguous) {

@@ -15,8 +15,7 @@ double seconds(std::int64_t ns) { return static_cast<double>(ns) * 1e-9; }
 void copyName(char* dst, const char* src) { std::snprintf(dst, kNameSize, "%s", src); }
 }  // namespace
 
-Component::Component(std::unique_ptr<Pipeline> pipeline, const Attributes& attributes,
-                     const ComponentOptions& options)
+Component::Component(std::unique_ptr<Pipeline> pipeline, const Attributes& attributes, const ComponentOptions& options)
     : pipeline_(std::move(pipeline)),
       strategies_(pipeline_->strategies()),
       options_(options),

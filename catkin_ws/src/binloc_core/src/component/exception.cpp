@@ -8,14 +8,22 @@ namespace component {
 
 const char* exceptionName(ExceptionCode code) {
   switch (code) {
-    case ExceptionCode::none: return "";
-    case ExceptionCode::e_no_audio: return "e_no_audio";
-    case ExceptionCode::e_audio_gap: return "e_audio_gap";
-    case ExceptionCode::e_neck_fault: return "e_neck_fault";
-    case ExceptionCode::e_no_tf: return "e_no_tf";
-    case ExceptionCode::e_bad_param: return "e_bad_param";
-    case ExceptionCode::e_timeout: return "e_timeout";
-    case ExceptionCode::e_nonfinite_posterior: return "e_nonfinite_posterior";
+    case ExceptionCode::none:
+      return "";
+    case ExceptionCode::e_no_audio:
+      return "e_no_audio";
+    case ExceptionCode::e_audio_gap:
+      return "e_audio_gap";
+    case ExceptionCode::e_neck_fault:
+      return "e_neck_fault";
+    case ExceptionCode::e_no_tf:
+      return "e_no_tf";
+    case ExceptionCode::e_bad_param:
+      return "e_bad_param";
+    case ExceptionCode::e_timeout:
+      return "e_timeout";
+    case ExceptionCode::e_nonfinite_posterior:
+      return "e_nonfinite_posterior";
   }
   return "e_unknown";
 }

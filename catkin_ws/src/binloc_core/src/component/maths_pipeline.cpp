@@ -15,8 +15,8 @@ MathsPipeline::MathsPipeline(const MathsConfig& config)
       hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
       chain_(hrtf_, config.likelihood, config.filter),
       filter_(chain_.filter()),
-      controller_(config.control, ItdModel(fitItdModel(hrtf_, config.likelihood.band_low_hz,
-                                                        config.likelihood.band_high_hz).params)) {
+      controller_(config.control,
+                  ItdModel(fitItdModel(hrtf_, config.likelihood.band_low_hz, config.likelihood.band_high_hz).params)) {
   if (hrtf_.size() > kMaxAzimuths) {
     throw std::invalid_argument("azimuth grid of " + std::to_string(hrtf_.size()) + " points exceeds the port's " +
                                 std::to_string(kMaxAzimuths) + "; use a coarser grid_step_deg");
@@ -29,8 +29,8 @@ MathsPipeline::MathsPipeline(const MathsConfig& config)
 
 std::vector<std::string> MathsPipeline::strategies() const {
   std::vector<std::string> names;
-  for (Strategy s : {Strategy::Static, Strategy::Rotation, Strategy::Circular, Strategy::InfoGradient,
-                     Strategy::InfoHorizon}) {
+  for (Strategy s :
+       {Strategy::Static, Strategy::Rotation, Strategy::Circular, Strategy::InfoGradient, Strategy::InfoHorizon}) {
     names.push_back(strategyName(s));
   }
   return names;

@@ -25,8 +25,8 @@ void PublishTiming::commandPublished(const PortHeader& header, std::int64_t publ
 
 void PublishTiming::logPort(const char* kind, const PortHeader& header, std::int64_t published_ns) {
   if (!log_) return;
-  log_ << kind << ',' << header.seq << ',' << header.audio_arrival_ns << ',' << published_ns << ','
-       << header.release_ns << '\n';
+  log_ << kind << ',' << header.seq << ',' << header.audio_arrival_ns << ',' << published_ns << ',' << header.release_ns
+       << '\n';
 }
 
 void PublishTiming::stateRead(const StatePort& state) {

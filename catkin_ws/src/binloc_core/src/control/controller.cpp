@@ -84,8 +84,7 @@ MotionCommand Controller::step(const Mixture& posterior, const JointArray& joint
   const double neck_angle = measured >= 0 ? joints.position[measured] : 0.0;
   diagnostics_.desired = projectFeasible(desiredVelocity(posterior, neck_angle), params_.base, neck_angle);
   HeadVelocity v = limitVelocity(diagnostics_.desired, previous_, params_.limits, params_.period);
-  v = applyKeepOut(v, posterior, params_.keep_out_radius, params_.keep_out_min_weight, params_.limits,
-                   params_.period);
+  v = applyKeepOut(v, posterior, params_.keep_out_radius, params_.keep_out_min_weight, params_.limits, params_.period);
   const BaseAndNeck split =
       splitRotation(v, neck_angle, params_.joints[yaw_], params_.limits, params_.base, params_.period);
   previous_ = headVelocityOf(split, neck_angle);

@@ -42,7 +42,8 @@ const ParamTable<MotionLimits>& MotionLimits::table() {
   using P = MotionLimits;
   static const ParamTable<P> t =
       ParamTable<P>("limits")
-          .real("max_linear_speed", &P::max_linear_speed, above(0.0), "m/s", "norm of the head's translational velocity")
+          .real("max_linear_speed", &P::max_linear_speed, above(0.0), "m/s",
+                "norm of the head's translational velocity")
           .real("max_linear_accel", &P::max_linear_accel, above(0.0), "m/s^2", "head translational acceleration")
           .real("max_yaw_rate", &P::max_yaw_rate, above(0.0), "rad/s", "head (neck + base) yaw rate")
           .real("max_yaw_accel", &P::max_yaw_accel, above(0.0), "rad/s^2", "head yaw acceleration")
@@ -83,8 +84,7 @@ const ParamTable<ControllerParams>& ControllerParams::table() {
                    "info_horizon: heaviest hypotheses simulated")
           .integer("horizon_refine_iterations", &P::horizon_refine_iterations, closed(0, 10), "",
                    "info_horizon: coordinate-descent sweeps after the grid search")
-          .real("measurements_per_step", &P::measurements_per_step, above(0.0), "",
-                "filter updates per control period")
+          .real("measurements_per_step", &P::measurements_per_step, above(0.0), "", "filter updates per control period")
           .check([](const P& p) { return validateJoints(p.joints); })
           .check([](const P& p) {
             try {

@@ -34,8 +34,9 @@ std::vector<JointSpec> jointsFromYaml(const YAML::Node& list) {
 ControllerParams controllerParamsFromYaml(const YAML::Node& section, ControllerParams p) {
   const bool map = section && section.IsMap();
   if (map && section["itd"])
-    throw std::runtime_error("parameter 'controller.itd': the ITD model is now fitted to the HRTF file that is "
-                             "loaded; remove the section");
+    throw std::runtime_error(
+        "parameter 'controller.itd': the ITD model is now fitted to the HRTF file that is "
+        "loaded; remove the section");
   // The joints are a list of structs, read here; every other key is the table's.
   YAML::Node rest = section;
   if (map && section["joints"]) {

@@ -10,7 +10,9 @@
 namespace binloc {
 namespace {
 
-Eigen::Vector2d at(double azimuth, double range) { return range * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth)); }
+Eigen::Vector2d at(double azimuth, double range) {
+  return range * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+}
 
 double rms(const ItdModelParams& p, const std::vector<double>& az, const std::vector<double>& itd, double range,
            double* max_abs = nullptr) {
@@ -27,8 +29,8 @@ double rms(const ItdModelParams& p, const std::vector<double>& az, const std::ve
 
 }  // namespace
 
-double bandPhaseDelay(const std::vector<float>& left, const std::vector<float>& right, double sample_rate,
-                      double lo_hz, double hi_hz) {
+double bandPhaseDelay(const std::vector<float>& left, const std::vector<float>& right, double sample_rate, double lo_hz,
+                      double hi_hz) {
   double sum = 0.0, weight = 0.0, previous = 0.0, unwrap = 0.0;
   bool first = true;
   for (double f = lo_hz; f <= hi_hz + 1e-9; f += 10.0) {
@@ -60,7 +62,8 @@ ItdFit fitItdModel(const HrtfSet& hrtf, double band_lo_hz, double band_hi_hz, co
   std::vector<double> broadband, band;
   for (size_t m = 0; m < az.size(); ++m) {
     broadband.push_back(hrtf.measuredItd(m));
-    band.push_back(bandPhaseDelay(hrtf.measuredLeft(m), hrtf.measuredRight(m), hrtf.sampleRate(), band_lo_hz, band_hi_hz));
+    band.push_back(
+        bandPhaseDelay(hrtf.measuredLeft(m), hrtf.measuredRight(m), hrtf.sampleRate(), band_lo_hz, band_hi_hz));
   }
 
   ItdFit fit;

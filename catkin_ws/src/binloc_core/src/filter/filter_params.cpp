@@ -30,9 +30,9 @@ const ParamTable<FilterParams>& FilterParams::table() {
           .real("ukf_kappa", &P::ukf_kappa, above(-2.0), "", "unscented transform scaling (n + kappa > 0, n = 2)")
           .nest("likelihood_mixture", &P::likelihood, LikelihoodMixtureParams::table())
           .check([](const P& p) {
-            return p.range_max > p.range_min ? std::string()
-                                             : "need range_min < range_max: lower range_min below " +
-                                                   formatNumber(p.range_max) + " m";
+            return p.range_max > p.range_min
+                       ? std::string()
+                       : "need range_min < range_max: lower range_min below " + formatNumber(p.range_max) + " m";
           });
   return t;
 }

@@ -69,8 +69,8 @@ void GmSrUkf::predict(const Pose2& head_motion, double dt) {
   }
   const Eigen::Matrix2d rot = head_motion.rotation().transpose();  // R(-dphi)
   const double travelled = std::hypot(head_motion.x, head_motion.y);
-  const double sigma_t = std::sqrt(params_.odometry_translation_variance * travelled +
-                                   params_.source_motion_density * std::max(dt, 0.0));
+  const double sigma_t =
+      std::sqrt(params_.odometry_translation_variance * travelled + params_.source_motion_density * std::max(dt, 0.0));
   const double sigma_r = std::sqrt(params_.odometry_rotation_variance * std::abs(head_motion.yaw));
   for (Track& t : tracks_) {
     t.g.mean = applyHeadMotion(head_motion, t.g.mean);

@@ -67,8 +67,7 @@ Eigen::Matrix<double, 2, 5> sigmaPoints(const SqrtGaussian2& g, const UnscentedW
 
 double bearing(const Eigen::Vector2d& state) { return std::atan2(state.y(), state.x()); }
 
-ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, MeasurementFunction h, double z,
-                           double r_var) {
+ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, MeasurementFunction h, double z, double r_var) {
   const Eigen::Matrix<double, 2, 5> x = sigmaPoints(g, w);
   const double h0 = h(g.mean);
   Eigen::Matrix<double, 1, 5> zs;

@@ -22,15 +22,24 @@ std::runtime_error sofaError(const std::string& path, const std::string& problem
 
 std::string mysofaErrorText(int err) {
   switch (err) {
-    case MYSOFA_INVALID_FORMAT: return "not a SOFA (HDF5) file";
-    case MYSOFA_UNSUPPORTED_FORMAT: return "unsupported SOFA format";
-    case MYSOFA_READ_ERROR: return "read error";
-    case MYSOFA_INVALID_ATTRIBUTES: return "invalid SOFA attributes (wrong convention?)";
-    case MYSOFA_INVALID_DIMENSIONS: return "invalid SOFA dimensions";
-    case MYSOFA_INVALID_RECEIVER_POSITIONS: return "invalid receiver positions";
-    case MYSOFA_ONLY_EMITTER_WITH_ECI_SUPPORTED: return "unsupported emitter layout";
-    case MYSOFA_ONLY_SOURCES_WITH_MC_SUPPORTED: return "unsupported source layout";
-    default: return "libmysofa error " + std::to_string(err);
+    case MYSOFA_INVALID_FORMAT:
+      return "not a SOFA (HDF5) file";
+    case MYSOFA_UNSUPPORTED_FORMAT:
+      return "unsupported SOFA format";
+    case MYSOFA_READ_ERROR:
+      return "read error";
+    case MYSOFA_INVALID_ATTRIBUTES:
+      return "invalid SOFA attributes (wrong convention?)";
+    case MYSOFA_INVALID_DIMENSIONS:
+      return "invalid SOFA dimensions";
+    case MYSOFA_INVALID_RECEIVER_POSITIONS:
+      return "invalid receiver positions";
+    case MYSOFA_ONLY_EMITTER_WITH_ECI_SUPPORTED:
+      return "unsupported emitter layout";
+    case MYSOFA_ONLY_SOURCES_WITH_MC_SUPPORTED:
+      return "unsupported source layout";
+    default:
+      return "libmysofa error " + std::to_string(err);
   }
 }
 
@@ -90,7 +99,11 @@ HrirRing readSofaRing(const std::string& path, double sample_rate) {
   if (err != MYSOFA_OK) throw sofaError(path, "SOFA consistency check failed: " + mysofaErrorText(err));
   mysofa_tospherical(sofa.get());  // source positions as (azimuth deg, elevation deg, radius)
 
-  struct Measured { double az; size_t index; double range; };
+  struct Measured {
+    double az;
+    size_t index;
+    double range;
+  };
   std::vector<Measured> ring;
   for (size_t m = 0; m < sofa->M; ++m) {
     const float* pos = sofa->SourcePosition.values + 3 * m;
@@ -136,10 +149,12 @@ HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double samp
 HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin) {
   if (!(grid_step_deg > 0.0) || std::abs(360.0 / grid_step_deg - std::round(360.0 / grid_step_deg)) > 1e-9)
     throw std::invalid_argument("HrtfSet: grid_step_deg must be positive and divide 360");
-  if (ring.azimuths.size() < 8 || ring.left.size() != ring.azimuths.size() || ring.right.size() != ring.azimuths.size() ||
-      !std::is_sorted(ring.azimuths.begin(), ring.azimuths.end()) || !(ring.sample_rate > 0.0) || ring.taps == 0 || !(ring.range > 0.0))
-    throw sofaError(origin, "need at least 8 measurements in ascending azimuth, a left and a right HRIR each, a "
-                            "positive sample rate and source distance");
+  if (ring.azimuths.size() < 8 || ring.left.size() != ring.azimuths.size() ||
+      ring.right.size() != ring.azimuths.size() || !std::is_sorted(ring.azimuths.begin(), ring.azimuths.end()) ||
+      !(ring.sample_rate > 0.0) || ring.taps == 0 || !(ring.range > 0.0))
+    throw sofaError(origin,
+                    "need at least 8 measurements in ascending azimuth, a left and a right HRIR each, a "
+                    "positive sample rate and source distance");
   for (size_t m = 0; m < ring.azimuths.size(); ++m)
     if (ring.left[m].size() != ring.taps || ring.right[m].size() != ring.taps)
       throw sofaError(origin, "HRIR " + std::to_string(m) + " is not " + std::to_string(ring.taps) + " taps long");
@@ -199,8 +214,9 @@ HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std:
     if (std::abs(angleDiff(set.measured_az_[m], kPi / 2)) < std::abs(angleDiff(set.measured_az_[left_src], kPi / 2)))
       left_src = m;
   if (!(set.measured_delay_[left_src][0] < set.measured_delay_[left_src][1]))
-    throw sofaError(origin, "for the source nearest +90 deg the left ear (receiver 0) does not lead: "
-                          "azimuth or ear convention differs from SOFA's counter-clockwise azimuth");
+    throw sofaError(origin,
+                    "for the source nearest +90 deg the left ear (receiver 0) does not lead: "
+                    "azimuth or ear convention differs from SOFA's counter-clockwise azimuth");
 
   // Uniform grid in (-pi, pi], ascending.
   const size_t n = static_cast<size_t>(std::lround(360.0 / grid_step_deg));
@@ -228,7 +244,8 @@ void HrtfSet::interpolate(double azimuth_rad, HrirPair& out) const {
   // Bracketing measurements on the (wrapped) ring and the linear weight between them.
   const double az = wrapAngle(azimuth_rad);
   const size_t m = measured_az_.size();
-  size_t hi = static_cast<size_t>(std::upper_bound(measured_az_.begin(), measured_az_.end(), az) - measured_az_.begin());
+  size_t hi =
+      static_cast<size_t>(std::upper_bound(measured_az_.begin(), measured_az_.end(), az) - measured_az_.begin());
   const size_t i0 = (hi + m - 1) % m, i1 = hi % m;
   double span = wrapAngle(measured_az_[i1] - measured_az_[i0]);
   if (span <= 0.0) span += 2.0 * kPi;

@@ -63,7 +63,9 @@ std::mutex& fftwPlannerMutex() {
 }
 
 std::vector<std::complex<double>> realDft(const float* x, size_t n, size_t fft_size) { return forward(x, n, fft_size); }
-std::vector<std::complex<double>> realDft(const double* x, size_t n, size_t fft_size) { return forward(x, n, fft_size); }
+std::vector<std::complex<double>> realDft(const double* x, size_t n, size_t fft_size) {
+  return forward(x, n, fft_size);
+}
 
 std::vector<double> inverseRealDftFull(const std::vector<std::complex<double>>& X, size_t fft_size) {
   const size_t bins = fft_size / 2 + 1, given = std::min(X.size(), bins);

@@ -47,8 +47,8 @@ AudioBuffer readWav(const std::string& path) {
   const sf_count_t got = sf_readf_float(file, audio.samples.data(), info.frames);
   sf_close(file);
   if (got != info.frames)
-    throw wavError(path, "truncated WAV file: read " + std::to_string(got) + " of " +
-                             std::to_string(info.frames) + " frames");
+    throw wavError(
+        path, "truncated WAV file: read " + std::to_string(got) + " of " + std::to_string(info.frames) + " frames");
   return audio;
 }
 
@@ -59,9 +59,15 @@ void writeWav(const std::string& path, const AudioBuffer& audio, WavFormat forma
   info.samplerate = static_cast<int>(audio.sample_rate + 0.5);
   info.channels = audio.channels;
   switch (format) {
-    case WavFormat::Int16: info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16; break;
-    case WavFormat::Int32: info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_32; break;
-    case WavFormat::Float32: info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT; break;
+    case WavFormat::Int16:
+      info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
+      break;
+    case WavFormat::Int32:
+      info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_32;
+      break;
+    case WavFormat::Float32:
+      info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
+      break;
   }
   SNDFILE* file = sf_open(path.c_str(), SFM_WRITE, &info);
   if (!file) throw wavError(path, std::string("cannot create WAV file (") + sf_strerror(nullptr) + ")");

@@ -15,8 +15,7 @@ YAML::Node loadYamlFile(const std::string& path) {
   }
 }
 
-void rejectUnknownKeys(const YAML::Node& node, const std::string& section,
-                       std::initializer_list<const char*> allowed) {
+void rejectUnknownKeys(const YAML::Node& node, const std::string& section, std::initializer_list<const char*> allowed) {
   rejectUnknownKeys(node, section, std::vector<std::string>(allowed.begin(), allowed.end()));
 }
 
@@ -37,7 +36,8 @@ void rejectUnknownKeys(const YAML::Node& section, const std::string& where, cons
     bool leaf = false;
     for (const std::string& n : names) {
       if (n == key) leaf = true;
-      if (n.size() > key.size() && n.compare(0, key.size() + 1, key + ".") == 0) below.push_back(n.substr(key.size() + 1));
+      if (n.size() > key.size() && n.compare(0, key.size() + 1, key + ".") == 0)
+        below.push_back(n.substr(key.size() + 1));
     }
     if (leaf) continue;
     if (below.empty()) {

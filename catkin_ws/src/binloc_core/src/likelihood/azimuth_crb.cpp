@@ -11,7 +11,8 @@ double azimuthCrb(const HrtfSet& hrtf, double azimuth_rad, const std::function<d
                   double noise_psd, double duration_s, double band_low_hz, double band_high_hz) {
   const size_t fft = 4096, grid = hrtf.size();
   const double fs = hrtf.sampleRate(), df = fs / static_cast<double>(fft);
-  const size_t lo = static_cast<size_t>(std::ceil(band_low_hz / df)), hi = static_cast<size_t>(std::floor(band_high_hz / df));
+  const size_t lo = static_cast<size_t>(std::ceil(band_low_hz / df)),
+               hi = static_cast<size_t>(std::floor(band_high_hz / df));
   const size_t g = hrtf.nearestIndex(azimuth_rad);
   const HrtfBins h = hrtf.frequencyResponse(g, fft, lo, hi);
   const HrtfBins before = hrtf.frequencyResponse((g + grid - 1) % grid, fft, lo, hi);

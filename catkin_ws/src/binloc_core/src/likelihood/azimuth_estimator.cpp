@@ -108,7 +108,8 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
     }
     HrtfBins h;
     h.left.assign(model_.begin() + static_cast<long>(6 * g * k), model_.begin() + static_cast<long>((6 * g + 1) * k));
-    h.right.assign(model_.begin() + static_cast<long>((6 * g + 1) * k), model_.begin() + static_cast<long>((6 * g + 2) * k));
+    h.right.assign(model_.begin() + static_cast<long>((6 * g + 1) * k),
+                   model_.begin() + static_cast<long>((6 * g + 2) * k));
     for (size_t f = 0; f < k; ++f) {
       const double norm2 = std::norm(h.left[f]) + std::norm(h.right[f]);
       const cd c = h.right[f] * std::conj(h.left[f]) / norm2;
@@ -213,7 +214,8 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
     const auto m = static_cast<Eigen::Index>(std::min(batch, n - start));
     for (Eigen::Index c = 0; c < 2 * m; ++c)
       for (Eigen::Index i = 0; i < dim; ++i) draws(i, c) = scale[i] * normal(rng);
-    coefficients.noalias() = lower.triangularView<Eigen::UnitLower>() * draws.leftCols(2 * m);  // left, right, left, ...
+    coefficients.noalias() =
+        lower.triangularView<Eigen::UnitLower>() * draws.leftCols(2 * m);  // left, right, left, ...
     coefficients = ldlt.transpositionsP().transpose() * coefficients;
     for (Eigen::Index w = 0; w < m; ++w) {
       cross_spectra_.setZero();
@@ -340,7 +342,8 @@ double AzimuthEstimator::correctedResidual(const cd* h, int shift) const {
       const cd c = (std::conj(u_left) * curvature_[0][i] + std::conj(u_right) * curvature_[1][i]) / norm2;
       const cd slope_left = slope_[0][i] - v_left * c, slope_right = slope_[1][i] - v_right * c;
       const cd s1 = (std::conj(u_left) * slope_left + std::conj(u_right) * slope_right) / norm2;
-      const cd z_left = band_[0][i] - v_left * s1 - 0.5 * q_left * c, z_right = band_[1][i] - v_right * s1 - 0.5 * q_right * c;
+      const cd z_left = band_[0][i] - v_left * s1 - 0.5 * q_left * c,
+               z_right = band_[1][i] - v_right * s1 - 0.5 * q_right * c;
       sum += std::norm(z_left * u_right - z_right * u_left) / norm2;
     }
   }
@@ -370,7 +373,9 @@ double AzimuthEstimator::blendedResidual(size_t centre, double mu) {
 double AzimuthEstimator::refineCorrected(size_t best) {
   const WindowResult& r = result_;
   const size_t grid = r.azimuth.size();
-  const auto at = [grid](size_t g, long step) { return static_cast<size_t>(static_cast<long>(g + grid) + step) % grid; };
+  const auto at = [grid](size_t g, long step) {
+    return static_cast<size_t>(static_cast<long>(g + grid) + step) % grid;
+  };
   const auto residual = [this](size_t g) { return correctedResidual(model_.data() + 6 * bins() * g, alignment_); };
   size_t centre = best;
   double left = residual(at(centre, -1)), mid = residual(centre), right = residual(at(centre, 1));
@@ -412,7 +417,8 @@ double AzimuthEstimator::refineCorrected(size_t best) {
 double AzimuthEstimator::realign(const float* x, Eigen::Index& best, double total) {
   alignment_ = 0;
   if (params_.interaural_alignment) {
-    alignment_ = std::clamp(static_cast<int>(std::lround(itd_samples_[static_cast<size_t>(best)])), -max_shift_, max_shift_);
+    alignment_ =
+        std::clamp(static_cast<int>(std::lround(itd_samples_[static_cast<size_t>(best)])), -max_shift_, max_shift_);
     if (alignment_ != 0) {
       total = analyse(x, alignment_);
       residual_.minCoeff(&best);

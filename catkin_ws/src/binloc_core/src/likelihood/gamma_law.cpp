@@ -64,7 +64,10 @@ double gammaUpperQuantile(double shape, double p) {
   double lo = 0.0, hi = std::numeric_limits<double>::infinity();
   for (int i = 0; i < 200; ++i) {
     const double q = gammaUpperTail(shape, x);
-    if (q > p) lo = x; else hi = x;
+    if (q > p)
+      lo = x;
+    else
+      hi = x;
     const double log_pdf = -x + (shape - 1.0) * std::log(x) - std::lgamma(shape);
     const double g = std::log(q) - std::log(p);
     const double dg = -std::exp(log_pdf) / q;  // d log Q / dx

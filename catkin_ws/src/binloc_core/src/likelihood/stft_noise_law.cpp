@@ -31,7 +31,8 @@ StftNoiseLaw stftNoiseLaw(const std::vector<double>& window, size_t hop, size_t 
       for (size_t a = 0; a < bins; ++a)
         for (size_t b = 0; b < bins; ++b) {
           const long k = static_cast<long>(bin_lo + a), k2 = static_cast<long>(bin_lo + b);
-          const std::complex<double> phase = std::polar(1.0, 2.0 * kPi * static_cast<double>(k2 * static_cast<long>(s) % static_cast<long>(n)) / n);
+          const std::complex<double> phase =
+              std::polar(1.0, 2.0 * kPi * static_cast<double>(k2 * static_cast<long>(s) % static_cast<long>(n)) / n);
           const auto i = static_cast<Eigen::Index>(t * bins + a), j = static_cast<Eigen::Index>((t + dt) * bins + b);
           law.covariance(i, j) = std::conj(phase) * at(k - k2);
           law.pseudo(i, j) = phase * at(k + k2);

@@ -16,8 +16,8 @@ const WindowResult& StageChain::analyse(const float* interleaved_stereo) {
   window_ = &estimator_.process(interleaved_stereo, frames);
   ++windows_;
   if (!window_->valid) {  // rare: telling why costs one pass over the refused window only
-    const bool finite = std::all_of(interleaved_stereo, interleaved_stereo + 2 * frames,
-                                    [](float x) { return std::isfinite(x); });
+    const bool finite =
+        std::all_of(interleaved_stereo, interleaved_stereo + 2 * frames, [](float x) { return std::isfinite(x); });
     ++(finite ? refused_.silent : refused_.nonfinite);
   }
   return *window_;

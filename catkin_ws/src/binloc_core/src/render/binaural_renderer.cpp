@@ -37,8 +37,13 @@ inline float dot(const float* a, const float* b, size_t n) {
 
 BinauralRenderer::BinauralRenderer(const HrtfSet& hrtf, double sample_rate, std::unique_ptr<SignalSource> source,
                                    const RendererParams& params)
-    : hrtf_(hrtf), sample_rate_(sample_rate), source_(std::move(source)), params_(params), taps_(hrtf.taps()),
-      noise_rng_(params.noise_seed), normal_(0.0, 1.0) {
+    : hrtf_(hrtf),
+      sample_rate_(sample_rate),
+      source_(std::move(source)),
+      params_(params),
+      taps_(hrtf.taps()),
+      noise_rng_(params.noise_seed),
+      normal_(0.0, 1.0) {
   if (std::abs(sample_rate - hrtf.sampleRate()) > 1e-6)
     throw std::invalid_argument("BinauralRenderer: renderer at " + std::to_string(sample_rate) + " Hz but HRTF at " +
                                 std::to_string(hrtf.sampleRate()) + " Hz (load the HRTF at the renderer rate)");
@@ -59,7 +64,8 @@ BinauralRenderer::BinauralRenderer(const HrtfSet& hrtf, double sample_rate, std:
     noise_std_ = std::sqrt(power / std::pow(10.0, params_.snr_db / 10.0));
   }
 
-  const size_t max_delay = static_cast<size_t>(std::ceil(params_.max_distance_m / params_.speed_of_sound * sample_rate));
+  const size_t max_delay =
+      static_cast<size_t>(std::ceil(params_.max_distance_m / params_.speed_of_sound * sample_rate));
   emitted_.assign(nextPow2(max_delay + params_.block + taps_ + 8), 0.0f);
   emitted_mask_ = emitted_.size() - 1;
   at_head_.assign(taps_ - 1 + params_.block, 0.0f);
@@ -128,8 +134,8 @@ void BinauralRenderer::render(const Eigen::Vector2d& start, const Eigen::Vector2
     const double new_azimuth = std::atan2(p.y(), p.x()), new_distance = p.norm();
     for (size_t i = 0; i < m; ++i) {
       const double a = static_cast<double>(i + 1) / static_cast<double>(m);
-      const double r = std::clamp((1.0 - a) * old_distance_ + a * new_distance, params_.min_distance_m,
-                                  params_.max_distance_m);
+      const double r =
+          std::clamp((1.0 - a) * old_distance_ + a * new_distance, params_.min_distance_m, params_.max_distance_m);
       const double u = static_cast<double>(first + i) - r * samples_per_metre;
       const double base = std::floor(u);
       const double mu = u - base;
@@ -157,7 +163,8 @@ void BinauralRenderer::render(const Eigen::Vector2d& start, const Eigen::Vector2
       old_azimuth_ = new_azimuth;
     }
     old_distance_ = new_distance;
-    std::copy(at_head_.begin() + static_cast<long>(m), at_head_.begin() + static_cast<long>(m + history), at_head_.begin());
+    std::copy(at_head_.begin() + static_cast<long>(m), at_head_.begin() + static_cast<long>(m + history),
+              at_head_.begin());
     done += m;
   }
 }

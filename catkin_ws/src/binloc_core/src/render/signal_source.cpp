@@ -26,8 +26,11 @@ double BandNoiseSource::Biquad::step(double x) {  // transposed direct form II
 }
 
 BandNoiseSource::BandNoiseSource(double sample_rate, double centre_hz, double bandwidth_hz, uint64_t seed, double rms)
-    : rms_(rms), low_(centre_hz - 0.5 * bandwidth_hz), high_(centre_hz + 0.5 * bandwidth_hz),
-      sample_rate_(sample_rate), rng_(seed),
+    : rms_(rms),
+      low_(centre_hz - 0.5 * bandwidth_hz),
+      high_(centre_hz + 0.5 * bandwidth_hz),
+      sample_rate_(sample_rate),
+      rng_(seed),
       normal_(0.0, 1.0) {
   if (!(low_ > 0.0) || !(high_ < 0.5 * sample_rate))
     throw std::invalid_argument("BandNoiseSource: band must lie within (0, Nyquist)");
@@ -77,8 +80,8 @@ void BandNoiseSource::generate(float* out, size_t n) {
 WavSource::WavSource(const AudioBuffer& audio, double sample_rate) : nyquist_(0.5 * sample_rate) {
   if (audio.frames() == 0) throw std::invalid_argument("WavSource: empty audio");
   if (std::abs(audio.sample_rate - sample_rate) > 1e-6)
-    throw std::invalid_argument("WavSource: audio is at " + std::to_string(audio.sample_rate) +
-                                " Hz, renderer at " + std::to_string(sample_rate) + " Hz (resample it)");
+    throw std::invalid_argument("WavSource: audio is at " + std::to_string(audio.sample_rate) + " Hz, renderer at " +
+                                std::to_string(sample_rate) + " Hz (resample it)");
   samples_.resize(audio.frames());
   for (size_t i = 0; i < samples_.size(); ++i) {
     samples_[i] = audio.samples[i * static_cast<size_t>(audio.channels)];
@@ -93,7 +96,8 @@ WavSource::WavSource(const AudioBuffer& audio, double sample_rate) : nyquist_(0.
   const size_t frames = std::max<size_t>(1, samples_.size() / (n / 2));
   for (size_t f = 0; f < frames; ++f) {
     for (size_t i = 0; i < n; ++i)
-      frame[i] = static_cast<float>(samples_[(f * n / 2 + i) % samples_.size()] * (0.5 - 0.5 * std::cos(2.0 * kPi * i / n)));
+      frame[i] =
+          static_cast<float>(samples_[(f * n / 2 + i) % samples_.size()] * (0.5 - 0.5 * std::cos(2.0 * kPi * i / n)));
     const auto X = realDft(frame.data(), n, n);
     for (size_t k = 0; k < X.size(); ++k) density_[k] += std::norm(X[k]);
   }
@@ -105,7 +109,8 @@ WavSource::WavSource(const AudioBuffer& audio, double sample_rate) : nyquist_(0.
 
 double WavSource::spectralDensity(double frequency_hz) const {
   const double bin_hz = 2.0 * nyquist_ / (2 * (density_.size() - 1));
-  const size_t k = static_cast<size_t>(std::lround(std::clamp(frequency_hz / bin_hz, 0.0, double(density_.size() - 1))));
+  const size_t k =
+      static_cast<size_t>(std::lround(std::clamp(frequency_hz / bin_hz, 0.0, double(density_.size() - 1))));
   return density_[k];
 }
 

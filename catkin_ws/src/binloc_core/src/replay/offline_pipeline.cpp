@@ -56,9 +56,9 @@ void writeEstimateRow(std::ostream& out, const EstimateRow& row) {
   out << row.t;
   out.precision(precision);
   if (row.initialised)
-    out << ',' << row.head.mean.x() << ',' << row.head.mean.y() << ',' << row.head.cov(0, 0) << ',' << row.head.cov(0, 1)
-        << ',' << row.head.cov(1, 1) << ',' << row.entropy << ',' << row.hypotheses << ',' << row.world.x() << ','
-        << row.world.y();
+    out << ',' << row.head.mean.x() << ',' << row.head.mean.y() << ',' << row.head.cov(0, 0) << ','
+        << row.head.cov(0, 1) << ',' << row.head.cov(1, 1) << ',' << row.entropy << ',' << row.hypotheses << ','
+        << row.world.x() << ',' << row.world.y();
   else
     out << ",,,,,,,,,";
   out << '\n';

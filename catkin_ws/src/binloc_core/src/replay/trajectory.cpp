@@ -55,7 +55,8 @@ Trajectory readTrajectoryCsv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error(path + ": empty trajectory file");
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != "t,x,y,yaw") throw std::runtime_error(path + ": header must be exactly 't,x,y,yaw', found '" + line + "'");
+  if (line != "t,x,y,yaw")
+    throw std::runtime_error(path + ": header must be exactly 't,x,y,yaw', found '" + line + "'");
   Trajectory trajectory;
   int number = 1;
   while (std::getline(in, line)) {
@@ -65,13 +66,16 @@ Trajectory readTrajectoryCsv(const std::string& path) {
     std::istringstream row(line);
     double v[4];
     char comma[3];
-    const bool ok = (row >> v[0] >> comma[0] >> v[1] >> comma[1] >> v[2] >> comma[2] >> v[3]) &&
-                    comma[0] == ',' && comma[1] == ',' && comma[2] == ',' && (row >> std::ws).eof();
-    if (!ok) throw std::runtime_error(path + " line " + std::to_string(number) + ": expected four numbers t,x,y,yaw, found '" + line + "'");
+    const bool ok = (row >> v[0] >> comma[0] >> v[1] >> comma[1] >> v[2] >> comma[2] >> v[3]) && comma[0] == ',' &&
+                    comma[1] == ',' && comma[2] == ',' && (row >> std::ws).eof();
+    if (!ok)
+      throw std::runtime_error(path + " line " + std::to_string(number) + ": expected four numbers t,x,y,yaw, found '" +
+                               line + "'");
     try {
       trajectory.append(v[0], Pose2{v[1], v[2], v[3]});
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(path + " line " + std::to_string(number) + ": " + e.what() + " (the file must be sorted by t)");
+      throw std::runtime_error(path + " line " + std::to_string(number) + ": " + e.what() +
+                               " (the file must be sorted by t)");
     }
   }
   if (trajectory.empty()) throw std::runtime_error(path + ": no trajectory samples");
@@ -84,8 +88,8 @@ std::string checkTrajectory(const Trajectory& trajectory, double first_step, dou
   double gap_start = 0.0;
   const double gap = trajectory.maxGap(&gap_start);
   if (gap > 1.05 / min_rate_hz) {
-    e << "trajectory too sparse: " << gap << " s without a pose after t = " << gap_start << " s; need a rate of at least "
-      << min_rate_hz << " Hz";
+    e << "trajectory too sparse: " << gap << " s without a pose after t = " << gap_start
+      << " s; need a rate of at least " << min_rate_hz << " Hz";
     return e.str();
   }
   if (trajectory.startTime() > first_step) {
@@ -94,8 +98,8 @@ std::string checkTrajectory(const Trajectory& trajectory, double first_step, dou
     return e.str();
   }
   if (trajectory.endTime() < last_step) {
-    e << "trajectory shorter than the audio: it ends at t = " << trajectory.endTime() << " s, the last filter step is at "
-      << last_step << " s";
+    e << "trajectory shorter than the audio: it ends at t = " << trajectory.endTime()
+      << " s, the last filter step is at " << last_step << " s";
     return e.str();
   }
   return "";

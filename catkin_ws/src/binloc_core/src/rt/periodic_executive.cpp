@@ -18,8 +18,7 @@ void PeriodicExecutive::addTask(const char* name, int multiple, Body body) {
   stats_.push_back(stats);
 }
 
-void PeriodicExecutive::start(const RealtimeOptions& options,
-                              std::function<void(const RealtimeStatus&)> on_realtime) {
+void PeriodicExecutive::start(const RealtimeOptions& options, std::function<void(const RealtimeStatus&)> on_realtime) {
   if (thread_.joinable()) return;
   options_ = options;
   on_realtime_ = std::move(on_realtime);

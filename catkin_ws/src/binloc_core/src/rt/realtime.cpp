@@ -55,8 +55,11 @@ RealtimeStatus applyRealtime(const RealtimeOptions& options) {
       status.priority = param.sched_priority;
     } else {
       status.warnings += std::string("SCHED_FIFO priority ") + std::to_string(param.sched_priority) + " refused (" +
-                         std::strerror(err) + "): running under SCHED_OTHER; allow it with an rtprio limit of at "
-                         "least " + std::to_string(param.sched_priority) + " (ulimit -r, or 'rtprio' in "
+                         std::strerror(err) +
+                         "): running under SCHED_OTHER; allow it with an rtprio limit of at "
+                         "least " +
+                         std::to_string(param.sched_priority) +
+                         " (ulimit -r, or 'rtprio' in "
                          "/etc/security/limits.conf) or CAP_SYS_NICE, or ask for priority 0; ";
     }
   }

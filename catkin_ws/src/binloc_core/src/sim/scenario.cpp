@@ -38,8 +38,7 @@ void readSource(const YAML::Node& n, SourceSpec& s) {
     s.azimuth_max = deg2rad(hi);
     s.random = true;
   }
-  require(s.range_min > 0.0 && s.range_max >= s.range_min,
-          "source.random: need 0 < range_min <= range_max (metres)");
+  require(s.range_min > 0.0 && s.range_max >= s.range_min, "source.random: need 0 < range_min <= range_max (metres)");
   require(s.azimuth_max >= s.azimuth_min, "source.random: need azimuth_min_deg <= azimuth_max_deg");
 }
 
@@ -47,10 +46,14 @@ void readSignal(const YAML::Node& n, SignalSpec& s, const std::filesystem::path&
   rejectUnknownKeys(n, "signal", {"type", "centre_hz", "bandwidth_hz", "path", "intermittency"});
   std::string type = "band_noise";
   readOptional(n, "type", type);
-  if (type == "band_noise") s.kind = SignalKind::BandNoise;
-  else if (type == "white_noise") s.kind = SignalKind::WhiteNoise;
-  else if (type == "wav") s.kind = SignalKind::Wav;
-  else throw std::runtime_error("signal.type: '" + type + "' is not band_noise, white_noise or wav");
+  if (type == "band_noise")
+    s.kind = SignalKind::BandNoise;
+  else if (type == "white_noise")
+    s.kind = SignalKind::WhiteNoise;
+  else if (type == "wav")
+    s.kind = SignalKind::Wav;
+  else
+    throw std::runtime_error("signal.type: '" + type + "' is not band_noise, white_noise or wav");
   readOptional(n, "centre_hz", s.centre_hz);
   readOptional(n, "bandwidth_hz", s.bandwidth_hz);
   readOptional(n, "path", s.wav_path);
@@ -71,9 +74,9 @@ void readSignal(const YAML::Node& n, SignalSpec& s, const std::filesystem::path&
 }
 
 void readKinematics(const YAML::Node& n, KinematicsSpec& k) {
-  rejectUnknownKeys(n, "kinematics",
-                    {"base", "neck_time_constant_s", "actuation_noise", "odometry_translation_std",
-                     "odometry_rotation_std"});
+  rejectUnknownKeys(
+      n, "kinematics",
+      {"base", "neck_time_constant_s", "actuation_noise", "odometry_translation_std", "odometry_rotation_std"});
   std::string base = k.differential ? "differential" : "holonomic";
   readOptional(n, "base", base);
   try {

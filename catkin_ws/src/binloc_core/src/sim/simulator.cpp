@@ -73,9 +73,9 @@ std::string summaryJson(const Summary& s) {
     << ", \"final_range_error_m\": " << jsonNumber(s.final_range_error_m)
     << ", \"final_range_error_rel\": " << jsonNumber(s.final_range_error_rel)
     << ", \"front_back_correct\": " << (s.front_back_correct ? "true" : "false")
-    << ", \"time_to_5deg_s\": " << jsonNumber(s.time_to_5deg_s) << ", \"final_entropy\": " << jsonNumber(s.final_entropy)
-    << ", \"wall_time_s\": " << jsonNumber(s.wall_time_s) << ", \"loop_time_s\": " << jsonNumber(s.loop_time_s)
-    << ", \"realtime_factor\": " << jsonNumber(s.realtime_factor)
+    << ", \"time_to_5deg_s\": " << jsonNumber(s.time_to_5deg_s)
+    << ", \"final_entropy\": " << jsonNumber(s.final_entropy) << ", \"wall_time_s\": " << jsonNumber(s.wall_time_s)
+    << ", \"loop_time_s\": " << jsonNumber(s.loop_time_s) << ", \"realtime_factor\": " << jsonNumber(s.realtime_factor)
     << "}";
   return o.str();
 }
@@ -88,8 +88,9 @@ Simulator::Simulator(const Scenario& scenario, const std::string& strategy, uint
       source_world_(sourcePosition(scenario, rng_)),
       hrtf_(HrtfSet::load(scenario.hrtf_path, scenario.hrtf_grid_step_deg, scenario.sample_rate)),
       chain_(hrtf_, scenario.likelihood, scenario.filter),
-      controller_(withStrategy(scenario.controller, strategy),
-                  ItdModel(fitItdModel(hrtf_, scenario.likelihood.band_low_hz, scenario.likelihood.band_high_hz).params)),
+      controller_(
+          withStrategy(scenario.controller, strategy),
+          ItdModel(fitItdModel(hrtf_, scenario.likelihood.band_low_hz, scenario.likelihood.band_high_hz).params)),
       joints_(scenario.controller.joints, initialJoints(scenario), scenario.kinematics.neck_time_constant_s),
       base_(scenario.initial_base, scenario.kinematics, rng_) {
   RendererParams rp;
@@ -121,7 +122,9 @@ Summary Simulator::run(const StepCallback& on_step) {
   sum.duration_s = steps * filter_period_;
   sum.source_world = source_world_;
   // The head pose from the joint chain on the (true or odometric) base pose.
-  auto headOf = [this](const Pose2& base) { return headFromJoints(base, scenario_.controller.joints, joints_.state()); };
+  auto headOf = [this](const Pose2& base) {
+    return headFromJoints(base, scenario_.controller.joints, joints_.state());
+  };
   const std::size_t yaw = yawJoint(scenario_.controller.joints);
   const Eigen::Vector2d first = headOf(base_.pose()).inverseTransform(source_world_);
   sum.source_range = first.norm();

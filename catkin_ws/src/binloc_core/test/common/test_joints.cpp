@@ -33,8 +33,8 @@ TEST(JointArray, RefusesBeyondItsCapacityAndBadNames) {
 
   JointArray b;
   EXPECT_FALSE(b.add(""));
-  EXPECT_FALSE(b.add(std::string(kJointNameSize, 'x').c_str()));          // no room for the NUL
-  EXPECT_TRUE(b.add(std::string(kJointNameSize - 1, 'x').c_str()));       // the longest name
+  EXPECT_FALSE(b.add(std::string(kJointNameSize, 'x').c_str()));           // no room for the NUL
+  EXPECT_TRUE(b.add(std::string(kJointNameSize - 1, 'x').c_str()));        // the longest name
   EXPECT_FALSE(b.add(std::string(kJointNameSize - 1, 'x').c_str(), 1.0));  // already there
   EXPECT_EQ(b.count, 1u);
   EXPECT_EQ(b.position[0], 0.0);

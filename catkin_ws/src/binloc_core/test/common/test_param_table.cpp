@@ -20,13 +20,12 @@ struct Outer {
   Inner inner;
 };
 const ParamTable<Inner>& innerTable() {
-  static const ParamTable<Inner> t = ParamTable<Inner>("inner")
-                                         .real("gain", &Inner::gain, atLeast(0.0), "1/s", "a gain")
-                                         .real("low", &Inner::low, anyFinite(), "m", "lower end")
-                                         .real("high", &Inner::high, anyFinite(), "m", "upper end")
-                                         .check([](const Inner& i) {
-                                           return i.low < i.high ? std::string() : "need low < high: raise high";
-                                         });
+  static const ParamTable<Inner> t =
+      ParamTable<Inner>("inner")
+          .real("gain", &Inner::gain, atLeast(0.0), "1/s", "a gain")
+          .real("low", &Inner::low, anyFinite(), "m", "lower end")
+          .real("high", &Inner::high, anyFinite(), "m", "upper end")
+          .check([](const Inner& i) { return i.low < i.high ? std::string() : "need low < high: raise high"; });
   return t;
 }
 const ParamTable<Outer>& outerTable() {
@@ -85,5 +84,6 @@ TEST(ParamTable, SettingByNameChecksTheKindAndTheNameButLeavesBoundsToValidate) 
   EXPECT_TRUE(outerTable().set(o, "enabled", 0, error));
   EXPECT_FALSE(o.enabled);
   EXPECT_FALSE(outerTable().set(o, "gain", 1, error));
-  EXPECT_EQ(error, "unknown parameter 'gain' (known: period, count, slots, enabled, inner.gain, inner.low, inner.high)");
+  EXPECT_EQ(error,
+            "unknown parameter 'gain' (known: period, count, slots, enabled, inner.gain, inner.low, inner.high)");
 }

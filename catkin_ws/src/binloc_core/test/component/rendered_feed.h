@@ -22,7 +22,7 @@ class RenderedFeed {
  public:
   static constexpr double kRate = 44100.0;
   static constexpr int kChunk = 441;
-  using HeadPath = std::function<Pose2(double t)>;                    // head in odom at time t
+  using HeadPath = std::function<Pose2(double t)>;  // head in odom at time t
   using Shape = std::function<void(std::uint64_t chunk, float* interleaved, int frames)>;
 
   RenderedFeed(const HrtfSet& hrtf, const Eigen::Vector2d& source, HeadPath head, std::uint64_t seed = 3)
@@ -36,7 +36,8 @@ class RenderedFeed {
   void cycle(Component& component, const Shape& shape = nullptr) {
     for (int c = 0; c < 5; ++c) {
       const double t0 = static_cast<double>(index_) / kRate, t1 = t0 + kChunk / kRate;
-      renderer_.render(head_(t0).inverseTransform(source_), head_(t1).inverseTransform(source_), samples_.data(), kChunk);
+      renderer_.render(head_(t0).inverseTransform(source_), head_(t1).inverseTransform(source_), samples_.data(),
+                       kChunk);
       if (shape) shape(index_ / kChunk, samples_.data(), kChunk);
       AudioChunk* slot = component.beginAudio();
       ASSERT_NE(slot, nullptr);

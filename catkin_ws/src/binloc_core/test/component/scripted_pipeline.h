@@ -23,7 +23,7 @@ struct Script {
   double second_track_lag = 0.0;
   int estimates = 0, filter_resets = 0, control_resets = 0, controls = 0;
   std::string strategy;
-  JointArray last_joints;     // the joint state the last control step was given
+  JointArray last_joints;        // the joint state the last control step was given
   double last_neck_angle = 0.0;  // its neck_joint's position
 };
 

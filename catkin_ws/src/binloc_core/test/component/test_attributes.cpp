@@ -43,12 +43,13 @@ TEST(Attributes, UnknownNamesAndNonBooleanFlagsAreRefused) {
 
 TEST(Attributes, TheSetParamNamesAreTheTableAndEachSetsItsOwnAttribute) {
   // The names SetParam.srv and the nodelet's parameters document, with the member each sets.
-  const std::vector<std::pair<std::string, double Attributes::*>> reals = {{"no_audio_timeout", &Attributes::no_audio_timeout},
-                                                                         {"tf_tolerance", &Attributes::tf_tolerance},
-                                                                         {"phase_margin", &Attributes::phase_margin},
-                                                                         {"late_chunk_grace", &Attributes::late_chunk_grace}};
-  EXPECT_EQ(Attributes::table().names(),
-            (std::vector<std::string>{"no_audio_timeout", "tf_tolerance", "phase_lock", "phase_margin", "late_chunk_grace"}));
+  const std::vector<std::pair<std::string, double Attributes::*>> reals = {
+      {"no_audio_timeout", &Attributes::no_audio_timeout},
+      {"tf_tolerance", &Attributes::tf_tolerance},
+      {"phase_margin", &Attributes::phase_margin},
+      {"late_chunk_grace", &Attributes::late_chunk_grace}};
+  EXPECT_EQ(Attributes::table().names(), (std::vector<std::string>{"no_audio_timeout", "tf_tolerance", "phase_lock",
+                                                                   "phase_margin", "late_chunk_grace"}));
   for (const auto& [name, member] : reals) {
     Attributes a;
     std::string error;

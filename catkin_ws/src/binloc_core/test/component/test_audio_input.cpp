@@ -93,8 +93,8 @@ TEST(AudioAccumulator, CountsNonFiniteSamplesAndMarksTheWindowsHoldingThem) {
   Exception gap;
   std::vector<float> w(50);
   auto c = chunk(0, 30);
-  c->samples[2 * 4] = std::numeric_limits<float>::quiet_NaN();       // frame 4, left
-  c->samples[2 * 4 + 1] = std::numeric_limits<float>::infinity();    // frame 4, right
+  c->samples[2 * 4] = std::numeric_limits<float>::quiet_NaN();     // frame 4, left
+  c->samples[2 * 4 + 1] = std::numeric_limits<float>::infinity();  // frame 4, right
   ASSERT_TRUE(acc.ingest(*c, gap));
   EXPECT_EQ(acc.nonFiniteChunks(), 1u);
   EXPECT_EQ(acc.nonFiniteSamples(), 2u);

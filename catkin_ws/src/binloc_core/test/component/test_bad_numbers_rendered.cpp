@@ -39,7 +39,7 @@ void injectFaults(std::uint64_t n, float* x, int frames) {
 
 struct Outcome {
   StatePort state;
-  double final_error = 0.0;   // m, moment-matched estimate against the true source, in odom
+  double final_error = 0.0;  // m, moment-matched estimate against the true source, in odom
   double final_entropy = 0.0;
   int posteriors = 0, nonfinite_posteriors = 0;
 };
@@ -80,8 +80,8 @@ TEST(ComponentBadNumbers, RenderedAudioWithNaNInfAndSilenceStillConverges) {
 
   // The expected counts, from the schedule. Each cycle's window is the newest window_s of
   // audio: whole chunks, the last of them the cycle's fifth.
-  const std::uint64_t per_window = static_cast<std::uint64_t>(
-      std::lround(LikelihoodParams{}.window_s * RenderedFeed::kRate / RenderedFeed::kChunk));
+  const std::uint64_t per_window =
+      static_cast<std::uint64_t>(std::lround(LikelihoodParams{}.window_s * RenderedFeed::kRate / RenderedFeed::kChunk));
   ASSERT_EQ(per_window * RenderedFeed::kChunk, static_cast<std::uint64_t>(std::lround(0.05 * RenderedFeed::kRate)));
   std::uint64_t chunks = 0, samples = 0, nonfinite_windows = 0, silent_windows = 0;
   for (std::uint64_t n = 0; n < 5u * kCycles; ++n) {

@@ -336,7 +336,7 @@ TEST_F(ComponentTest, AnOverdueChunkIsAwaitedUntilTheGraceHasPassedOnTheInjected
   a.phase_lock = true;
   a.late_chunk_grace = 0.004;
   ASSERT_EQ(component->setAttributes(a), "");
-  cycle();  // chunks up to now; the attributes apply
+  cycle();            // chunks up to now; the attributes apply
   g_now += 15 * kMs;  // the next chunk (due 10 ms after the last) is 5 ms overdue
   const std::int64_t release = g_now;
   g_tick = kMs;  // each reading of the clock (one per 0.1 ms sleep of the wait) moves it 1 ms on

@@ -33,7 +33,9 @@ class NoAllocation : public ::testing::Test {
   NoAllocation()
       : hrtf_(HrtfSet::load(kDefaultSofaPath, 1.0, RenderedFeed::kRate)),
         // The head turns at 0.8 rad/s about its centre; the source is fixed at (1.5, 1.0) in odom.
-        feed_(hrtf_, Eigen::Vector2d(1.5, 1.0), [](double t) { return Pose2{0.0, 0.0, wrapAngle(0.8 * t)}; }) {
+        feed_(hrtf_, Eigen::Vector2d(1.5, 1.0), [](double t) {
+          return Pose2{0.0, 0.0, wrapAngle(0.8 * t)};
+        }) {
     MathsConfig config;
     config.sample_rate = RenderedFeed::kRate;
     Attributes attributes;
@@ -54,7 +56,8 @@ class NoAllocation : public ::testing::Test {
     std::string error;
     ASSERT_GT(component_->localize(goal, error), 0u) << error;
     for (int i = 0; i < 40; ++i) cycle();
-    ASSERT_TRUE(component_->posteriorPort().front().tracks[0].initialised) << "the filter never initialised: test is void";
+    ASSERT_TRUE(component_->posteriorPort().front().tracks[0].initialised)
+        << "the filter never initialised: test is void";
     ASSERT_EQ(component_->statePort().front().codel, CodelState::exec);
   }
 

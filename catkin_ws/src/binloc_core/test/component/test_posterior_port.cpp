@@ -39,7 +39,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 TEST(WriteTrack, GivesTheHypothesesHeaviestFirstAndTheMixturesMoments) {
   GmSrUkf filter(FilterParams{});
-  const Hypothesis light = hypothesis(0.25, 2.0, 1.0, 0.5, 0.1, 0.3), heavy = hypothesis(0.75, -1.0, 1.5, 0.2, 0.0, 0.2);
+  const Hypothesis light = hypothesis(0.25, 2.0, 1.0, 0.5, 0.1, 0.3),
+                   heavy = hypothesis(0.75, -1.0, 1.5, 0.2, 0.0, 0.2);
   filter.initialise({light, heavy});
   std::array<int, kMaxHypotheses> order{};
   TrackValue track;

@@ -36,7 +36,8 @@ TEST(CommandShaping, AscentIsFullSpeedAlongTheScaledGradient) {
   EXPECT_NEAR(e, 1.0, 1e-12);
   // ...and parallel to D^2 g.
   const Eigen::Vector3d d2g(lim.max_linear_speed * lim.max_linear_speed * g(0),
-                            lim.max_linear_speed * lim.max_linear_speed * g(1), lim.max_yaw_rate * lim.max_yaw_rate * g(2));
+                            lim.max_linear_speed * lim.max_linear_speed * g(1),
+                            lim.max_yaw_rate * lim.max_yaw_rate * g(2));
   const Eigen::Vector3d vv(v.linear.x(), v.linear.y(), v.yaw_rate);
   EXPECT_NEAR(vv.normalized().dot(d2g.normalized()), 1.0, 1e-12);
   // Maximises the first-order gain g . v on the ellipsoid: better than nearby boundary points.

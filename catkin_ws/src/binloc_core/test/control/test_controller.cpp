@@ -119,7 +119,8 @@ TEST(Controller, PanTiltHeadTurnsWithItsYawJointAndHoldsTheTilt) {
   const Mixture m = {hyp({1.5, 0.8}, 0.6), hyp({-1.4, 0.9}, 0.4)};
   for (const char* strategy : {"rotation", "circular", "info_gradient", "info_horizon"}) {
     ControllerParams pan_tilt = paramsFor(strategy);
-    pan_tilt.joints = {JointSpec{"tilt", JointAxis::Pitch, -0.5, 0.5, 1.0}, JointSpec{"pan", JointAxis::Yaw, -2.0, 2.0, 1.0}};
+    pan_tilt.joints = {JointSpec{"tilt", JointAxis::Pitch, -0.5, 0.5, 1.0},
+                       JointSpec{"pan", JointAxis::Yaw, -2.0, 2.0, 1.0}};
     ASSERT_EQ(pan_tilt.validate(), "");
     Controller one(paramsFor(strategy), ItdModel()), two(pan_tilt, ItdModel());
     double q = 0.2;
@@ -171,7 +172,7 @@ TEST(Controller, CircularKeepsRangeAndFacesTheEstimate) {
   const double r0 = world[0].gaussian.mean.norm();
   for (int k = 0; k < 300; ++k) loop.apply(c.step(loop.seen(world), neckAt(loop.neck)), p.period);
   const Eigen::Vector2d s = loop.seen(world)[0].gaussian.mean;
-  EXPECT_NEAR(s.norm(), r0, 0.1 * r0);                          // circled, not approached
+  EXPECT_NEAR(s.norm(), r0, 0.1 * r0);                           // circled, not approached
   EXPECT_LT(std::abs(std::atan2(s.y(), s.x())), deg2rad(10.0));  // facing the estimate
   EXPECT_GT((loop.head().translation()).norm(), 1.0);            // and actually went round
 }
@@ -228,7 +229,8 @@ TEST(Controller, InfoHorizonPrefersMotionsThatSeparateFrontAndBack) {
   EXPECT_LT(c.diagnostics().horizon_cost, still - 0.5);
   EXPECT_LE(c.diagnostics().horizon_cost, planner.lastCost() + 1e-12);
   EXPECT_GT(c.diagnostics().horizon_evaluations, 50);
-  EXPECT_TRUE(std::abs(cmd.base_wz + cmd.joints.velocity[0]) > 0.0 || std::abs(cmd.base_vx) + std::abs(cmd.base_vy) > 0.0);
+  EXPECT_TRUE(std::abs(cmd.base_wz + cmd.joints.velocity[0]) > 0.0 ||
+              std::abs(cmd.base_vx) + std::abs(cmd.base_vy) > 0.0);
 }
 
 TEST(Controller, InfoHorizonPredictsUnderAccelerationLimits) {

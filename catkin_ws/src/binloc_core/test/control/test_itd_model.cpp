@@ -23,7 +23,9 @@ ItdModelParams plainWoodworth(double radius = 0.0875) {
   return p;
 }
 
-Eigen::Vector2d at(double azimuth, double range) { return range * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth)); }
+Eigen::Vector2d at(double azimuth, double range) {
+  return range * Eigen::Vector2d(std::cos(azimuth), std::sin(azimuth));
+}
 
 }  // namespace
 
@@ -87,7 +89,9 @@ TEST(ItdModel, TwoPathCorrectionRemovesTheCusp) {
   EXPECT_NEAR(slope(smooth, axis - off), -slope(smooth, axis + off), 1e-9);
   // The long way round matters less away from the axis: the models differ less at 20 deg than
   // at 80 deg, and not at all on the median plane.
-  auto gap = [&](double deg) { return std::abs(smooth.itd(at(deg2rad(deg), 2.0)) - woodworth.itd(at(deg2rad(deg), 2.0))); };
+  auto gap = [&](double deg) {
+    return std::abs(smooth.itd(at(deg2rad(deg), 2.0)) - woodworth.itd(at(deg2rad(deg), 2.0)));
+  };
   EXPECT_LT(gap(20), 0.5 * gap(80));
   EXPECT_NEAR(gap(0), 0.0, 1e-15);
 }
@@ -136,7 +140,8 @@ struct FitError {
   double rms = 0.0, max = 0.0;
 };
 
-FitError fitError(const ItdModelParams& p, const std::vector<double>& az, const std::vector<double>& itd, double range) {
+FitError fitError(const ItdModelParams& p, const std::vector<double>& az, const std::vector<double>& itd,
+                  double range) {
   const ItdModel model(p);
   FitError e;
   for (size_t i = 0; i < az.size(); ++i) {
@@ -192,10 +197,11 @@ TEST(ItdFit, KemarFitReproducesTheDefaults) {
   // within 0.5 mm, band factor within 0.01, two-path length within 5 mm.
   const ItdFit& fit = kemarFit();
   const ItdModelParams defaults;
-  std::printf("KEMAR fit: head_radius %.5f m (broadband rms %.1f us), frequency_factor %.4f, two_path_length %.3f m, "
-              "band rms %.1f max %.1f us\n",
-              fit.params.head_radius, fit.broadband_rms * 1e6, fit.params.frequency_factor, fit.params.two_path_length,
-              fit.band_rms * 1e6, fit.band_max * 1e6);
+  std::printf(
+      "KEMAR fit: head_radius %.5f m (broadband rms %.1f us), frequency_factor %.4f, two_path_length %.3f m, "
+      "band rms %.1f max %.1f us\n",
+      fit.params.head_radius, fit.broadband_rms * 1e6, fit.params.frequency_factor, fit.params.two_path_length,
+      fit.band_rms * 1e6, fit.band_max * 1e6);
   EXPECT_NEAR(fit.params.head_radius, defaults.head_radius, 0.0005);
   EXPECT_NEAR(fit.params.frequency_factor, defaults.frequency_factor, 0.01);
   EXPECT_NEAR(fit.params.two_path_length, defaults.two_path_length, 0.005);
@@ -238,10 +244,11 @@ TEST(ItdFit, AScaledHeadGivesAScaledRadius) {
   EXPECT_LT(worst, 40e-6);
 
   const ItdFit fit = fitItdModel(big, kBandLo, kBandHi);
-  std::printf("KEMAR x 1.3 fit: head_radius %.5f m (%.3f x KEMAR's), frequency_factor %.4f, two_path_length %.3f m, "
-              "band rms %.1f max %.1f us\n",
-              fit.params.head_radius, fit.params.head_radius / kemarFit().params.head_radius,
-              fit.params.frequency_factor, fit.params.two_path_length, fit.band_rms * 1e6, fit.band_max * 1e6);
+  std::printf(
+      "KEMAR x 1.3 fit: head_radius %.5f m (%.3f x KEMAR's), frequency_factor %.4f, two_path_length %.3f m, "
+      "band rms %.1f max %.1f us\n",
+      fit.params.head_radius, fit.params.head_radius / kemarFit().params.head_radius, fit.params.frequency_factor,
+      fit.params.two_path_length, fit.band_rms * 1e6, fit.band_max * 1e6);
   EXPECT_NEAR(fit.params.head_radius / kemarFit().params.head_radius, kScale, 0.02 * kScale);
   // The fitted model follows this head's band ITDs as closely as KEMAR's follows KEMAR's, in
   // proportion (rms 1.3 x 25 us, max 1.3 x 50 us); KEMAR's own model misses them by far.

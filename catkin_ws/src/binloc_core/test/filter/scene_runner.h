@@ -30,10 +30,10 @@ struct Outcome {
   double wrong_side_weight = 1.0;  // weight of the hypotheses on the other side of the interaural axis
   double best_range = 0.0;         // range of the most probable hypothesis
   double true_range = 0.0;
-  double mean_nees = 0.0;          // of the moment-matched Gaussian, over the last nees_window seconds
+  double mean_nees = 0.0;  // of the moment-matched Gaussian, over the last nees_window seconds
   int hypotheses = 0;
   bool initialised = false;
-  FilterHealth health;             // the numerical faults the filter met
+  FilterHealth health;  // the numerical faults the filter met
 };
 
 /// One analysis window (t0, t1] and the true source position in the head frame at its start,

@@ -101,7 +101,8 @@ const Corruption kCorruptions[] = {
     {"NaN in the factor", [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).sqrt_cov(1, 0) = kNaN; }},
     {"Inf in the factor", [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).sqrt_cov(0, 0) = kInf; }},
     // Finite, but its covariance's determinant underflows (1e-160^4): numerically singular.
-    {"underflowing factor", [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).sqrt_cov = 1e-160 * Eigen::Matrix2d::Identity(); }},
+    {"underflowing factor",
+     [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).sqrt_cov = 1e-160 * Eigen::Matrix2d::Identity(); }},
     // Finite, but its covariance overflows (1e160^2).
     {"overflowing factor", [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).sqrt_cov(1, 1) = 1e160; }},
     {"NaN mean", [](GmSrUkf& f, int i) { Inject::hypothesis(f, i).mean.x() = kNaN; }},
@@ -216,7 +217,9 @@ TEST_P(BadMeasurement, SkipsItsWholeWindowAndNeverInitialises) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Faults, BadMeasurement, ::testing::ValuesIn(kBadComponents),
-                         [](const ::testing::TestParamInfo<BadComponent>& info) { return std::string(info.param.name); });
+                         [](const ::testing::TestParamInfo<BadComponent>& info) {
+                           return std::string(info.param.name);
+                         });
 
 TEST(BadNumbers, NonFiniteHeadMotionIsSkipped) {
   GmSrUkf filter(exactParams(), linearMeasurement);
@@ -384,17 +387,22 @@ TEST(BadNumbers, AfterFaultsTheLateralSlideStillRecoversTheRange) {
           finite_throughout = finite_throughout && std::isfinite(h.weight) && h.gaussian.cov.allFinite();
         finite_throughout = finite_throughout && std::isfinite(filter.entropy());
       }
-      if (k > 45) return;                  // the second half is clean
-      if (k == 3 || k == 6) {              // the head is still until t = 0.5 s (k = 10)
+      if (k > 45) return;      // the second half is clean
+      if (k == 3 || k == 6) {  // the head is still until t = 0.5 s (k = 10)
         motion.x = kNaN;
         ++injected.rejected_motions;
       }
-      if (k % 5 == 0 && !lik.empty()) {    // one component of every fifth window goes bad
+      if (k % 5 == 0 && !lik.empty()) {  // one component of every fifth window goes bad
         LikelihoodComponent& c = lik.components[0];
         switch ((k / 5) % 3) {
-          case 0: c.mean = kNaN; break;
-          case 1: c.sigma = 0.0; break;
-          default: c.weight = kInf;
+          case 0:
+            c.mean = kNaN;
+            break;
+          case 1:
+            c.sigma = 0.0;
+            break;
+          default:
+            c.weight = kInf;
         }
         ++injected.rejected_components;
         ++injected.skipped_updates;

@@ -8,8 +8,8 @@
 using namespace binloc;
 
 TEST(FilterParamsYaml, ReadsKeysAndKeepsDefaults) {
-  const YAML::Node n = YAML::Load(
-      "max_hypotheses: 32\nrange_max: 4.0\nlikelihood_mixture: {temperature: 3.0, max_components: 2}\n");
+  const YAML::Node n =
+      YAML::Load("max_hypotheses: 32\nrange_max: 4.0\nlikelihood_mixture: {temperature: 3.0, max_components: 2}\n");
   const FilterParams p = paramsFromYaml<FilterParams>(n);
   EXPECT_EQ(p.max_hypotheses, 32);
   EXPECT_DOUBLE_EQ(p.range_max, 4.0);

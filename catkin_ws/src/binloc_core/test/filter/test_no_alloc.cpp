@@ -49,10 +49,10 @@ TEST(GmSrUkfRealTime, SkippingBadNumbersDoesNotAllocate) {
   const long before = binloc_test::operator_new_calls;
   for (int k = 0; k < 50; ++k) {
     filter.predict(Pose2{0.0, 0.005, deg2rad(0.5)}, 0.05);
-    filter.update(k % 3 == 0 ? bad : lik);             // a skipped window
-    filter.predict(Pose2{std::nan(""), 0.0, 0.0}, 0.05);  // a skipped motion
+    filter.update(k % 3 == 0 ? bad : lik);                            // a skipped window
+    filter.predict(Pose2{std::nan(""), 0.0, 0.0}, 0.05);              // a skipped motion
     GmSrUkfFaultInjection::hypothesis(filter, 0).sqrt_cov.setZero();  // a dropped hypothesis
-    if (k % 10 == 0) {                                 // every one dropped: reset, self-initialisation
+    if (k % 10 == 0) {                                                // every one dropped: reset, self-initialisation
       for (int i = 0; i < static_cast<int>(filter.hypotheses().size()); ++i)
         GmSrUkfFaultInjection::hypothesis(filter, i).mean.x() = std::nan("");
     }

@@ -62,12 +62,13 @@ TEST(SqrtUkf, WeightsReproduceMeanAndCovarianceOfTheGaussian) {
   SqrtGaussian2 g;
   g.mean << 1.0, -2.0;
   g.sqrt_cov = randomFactor(rng);
-  for (const auto& abk : {Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(1e-3, 2.0, 0.0),
-                          Eigen::Vector3d(0.5, 2.0, 3.0)}) {
+  for (const auto& abk :
+       {Eigen::Vector3d(1.0, 0.0, 1.0), Eigen::Vector3d(1e-3, 2.0, 0.0), Eigen::Vector3d(0.5, 2.0, 3.0)}) {
     const UnscentedWeights w = UnscentedWeights::make(abk(0), abk(1), abk(2));
     Eigen::Vector2d mean;
     Eigen::Matrix2d cov;
-    unscentedTransform(g, w, [](const Eigen::Vector2d& x) { return x; }, mean, cov);
+    unscentedTransform(
+        g, w, [](const Eigen::Vector2d& x) { return x; }, mean, cov);
     EXPECT_LT((mean - g.mean).norm(), 1e-9);
     // The central point's extra covariance weight (1 - alpha^2 + beta) multiplies a zero deviation.
     EXPECT_LT((cov - g.covariance()).norm(), 1e-9);
@@ -111,9 +112,10 @@ TEST(SqrtUkf, UnscentedTransformMatchesPolarToCartesianMoments) {
 
   Eigen::Vector2d mean;
   Eigen::Matrix2d cov;
-  unscentedTransform(g, UnscentedWeights::make(1.0, 0.0, 1.0),
-                     [](const Eigen::Vector2d& x) { return Eigen::Vector2d(x(0) * std::cos(x(1)), x(0) * std::sin(x(1))); },
-                     mean, cov);
+  unscentedTransform(
+      g, UnscentedWeights::make(1.0, 0.0, 1.0),
+      [](const Eigen::Vector2d& x) { return Eigen::Vector2d(x(0) * std::cos(x(1)), x(0) * std::sin(x(1))); }, mean,
+      cov);
   // The UT mean carries e^{-st^2/2} to fourth order in st: the error is rb st^6 / 120 ~ 1.2e-5.
   EXPECT_LT((mean - mean_true).norm(), 2.0 * rb * std::pow(st, 6) / 120.0);
   // Linearisation misses the bias rb (1 - e^{-st^2/2}) ~ 0.088 entirely: the UT is far closer.

@@ -178,8 +178,9 @@ TEST(HrtfSetErrors, AzimuthConventionCheckedAgainstTheData) {
 // 75-125 deg neither delay model fits; see HrtfSet::load).
 TEST(HrtfSet, HeldOutMeasurementsAreReproducedBetterThanByAveraging) {
   const std::string path = "/tmp/binloc_test_ring_10deg.sofa";
-  if (!editedKemar(path, "p = f['SourcePosition']; a = p[:]; m = (abs(a[:, 1]) < 0.1) & (a[:, 0] % 10 == 5); "
-                         "a[m, 1] = 2.5; p[...] = a"))
+  if (!editedKemar(path,
+                   "p = f['SourcePosition']; a = p[:]; m = (abs(a[:, 1]) < 0.1) & (a[:, 0] % 10 == 5); "
+                   "a[m, 1] = 2.5; p[...] = a"))
     GTEST_SKIP() << "no h5py";
   const HrtfSet thin = HrtfSet::load(path, 5.0);
   std::remove(path.c_str());

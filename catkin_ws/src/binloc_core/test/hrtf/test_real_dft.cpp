@@ -37,7 +37,8 @@ TEST(RealDft, MatchesTheDirectDftWithZeroPaddingAndTruncation) {
       const auto fast = realDft(x.data(), x.size(), fft_size);
       const auto slow = directDft(x, fft_size);
       ASSERT_EQ(fast.size(), slow.size());
-      for (size_t k = 0; k < fast.size(); ++k) EXPECT_NEAR(std::abs(fast[k] - slow[k]), 0.0, 1e-9) << fft_size << " " << k;
+      for (size_t k = 0; k < fast.size(); ++k)
+        EXPECT_NEAR(std::abs(fast[k] - slow[k]), 0.0, 1e-9) << fft_size << " " << k;
     }
   }
 }

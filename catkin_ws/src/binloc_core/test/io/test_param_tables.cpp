@@ -125,27 +125,57 @@ TEST(ParamTables, EveryControllerKeyIsReadIntoItsOwnMember) {
 TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   // The keys as the parameter files (docs, scenarios, bags' params) spell them: a key dropped
   // or renamed in a table would make a file that works refused.
-  EXPECT_EQ(LikelihoodParams::table().names(),
-            (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window",
-                                      "band_low_hz", "band_high_hz", "false_alarm_rate", "noise_adaptation",
-                                      "initial_noise_variance", "max_peaks", "calibration_windows",
-                                      "calibration_seed"}));
-  EXPECT_EQ(FilterParams::table().names(),
-            (std::vector<std::string>{
-                "odometry_translation_variance", "odometry_rotation_variance", "source_motion_density", "range_min",
-                "range_max", "range_count", "initial_radial_sigma_per_spacing", "prune_weight", "max_hypotheses",
-                "merge_distance", "outlier_gate_sigma", "reinit_after_outliers", "ukf_alpha", "ukf_beta", "ukf_kappa",
-                "likelihood_mixture.max_components", "likelihood_mixture.temperature", "likelihood_mixture.min_sigma",
-                "likelihood_mixture.max_sigma", "likelihood_mixture.min_relative_mass", "likelihood_mixture.pinna_trust",
-                "likelihood_mixture.mirror_tolerance"}));
-  EXPECT_EQ(ControllerParams::table().names(),
-            (std::vector<std::string>{
-                "strategy", "period", "base", "limits.max_linear_speed", "limits.max_linear_accel",
-                "limits.max_yaw_rate", "limits.max_yaw_accel", "limits.max_base_yaw_rate",
-                "limits.neck_centering_gain", "use_most_probable", "itd_noise_std",
-                "ukf_alpha", "ukf_beta", "ukf_kappa", "keep_out_radius", "keep_out_min_weight", "rotation_rate",
-                "circular_speed", "circular_facing_gain", "horizon_steps", "horizon_segments", "horizon_max_hypotheses",
-                "horizon_refine_iterations", "measurements_per_step"}));
+  EXPECT_EQ(
+      LikelihoodParams::table().names(),
+      (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window", "band_low_hz",
+                                "band_high_hz", "false_alarm_rate", "noise_adaptation", "initial_noise_variance",
+                                "max_peaks", "calibration_windows", "calibration_seed"}));
+  EXPECT_EQ(FilterParams::table().names(), (std::vector<std::string>{"odometry_translation_variance",
+                                                                     "odometry_rotation_variance",
+                                                                     "source_motion_density",
+                                                                     "range_min",
+                                                                     "range_max",
+                                                                     "range_count",
+                                                                     "initial_radial_sigma_per_spacing",
+                                                                     "prune_weight",
+                                                                     "max_hypotheses",
+                                                                     "merge_distance",
+                                                                     "outlier_gate_sigma",
+                                                                     "reinit_after_outliers",
+                                                                     "ukf_alpha",
+                                                                     "ukf_beta",
+                                                                     "ukf_kappa",
+                                                                     "likelihood_mixture.max_components",
+                                                                     "likelihood_mixture.temperature",
+                                                                     "likelihood_mixture.min_sigma",
+                                                                     "likelihood_mixture.max_sigma",
+                                                                     "likelihood_mixture.min_relative_mass",
+                                                                     "likelihood_mixture.pinna_trust",
+                                                                     "likelihood_mixture.mirror_tolerance"}));
+  EXPECT_EQ(ControllerParams::table().names(), (std::vector<std::string>{"strategy",
+                                                                         "period",
+                                                                         "base",
+                                                                         "limits.max_linear_speed",
+                                                                         "limits.max_linear_accel",
+                                                                         "limits.max_yaw_rate",
+                                                                         "limits.max_yaw_accel",
+                                                                         "limits.max_base_yaw_rate",
+                                                                         "limits.neck_centering_gain",
+                                                                         "use_most_probable",
+                                                                         "itd_noise_std",
+                                                                         "ukf_alpha",
+                                                                         "ukf_beta",
+                                                                         "ukf_kappa",
+                                                                         "keep_out_radius",
+                                                                         "keep_out_min_weight",
+                                                                         "rotation_rate",
+                                                                         "circular_speed",
+                                                                         "circular_facing_gain",
+                                                                         "horizon_steps",
+                                                                         "horizon_segments",
+                                                                         "horizon_max_hypotheses",
+                                                                         "horizon_refine_iterations",
+                                                                         "measurements_per_step"}));
 }
 
 TEST(ParamTables, BadLikelihoodValuesAreRefusedWithKeyBoundsAndUnit) {
@@ -184,9 +214,10 @@ TEST(ParamTables, TheParameterFileReferenceIsTheTables) {
       "`BINLOC_UPDATE_PARAMS_DOC=1 test_io --gtest_filter=ParamTables.TheParameterFileReferenceIsTheTables`\n"
       "after changing a table. A dotted key sits in a nested map (`limits: {max_linear_speed: 0.2}`).\n"
       "`controller.joints` is a list of {name, axis, min, max, max_speed} (the head's joints, joints.h).\n\n"
-      "## likelihood\n\n" + header + LikelihoodParams::table().markdown(LikelihoodParams()) +
-      "\n## filter\n\n" + header + FilterParams::table().markdown(FilterParams()) +
-      "\n## controller\n\n" + header + ControllerParams::table().markdown(ControllerParams());
+      "## likelihood\n\n" +
+      header + LikelihoodParams::table().markdown(LikelihoodParams()) + "\n## filter\n\n" + header +
+      FilterParams::table().markdown(FilterParams()) + "\n## controller\n\n" + header +
+      ControllerParams::table().markdown(ControllerParams());
   if (std::getenv("BINLOC_UPDATE_PARAMS_DOC")) std::ofstream(BINLOC_PARAMS_DOC) << text;
   std::ifstream in(BINLOC_PARAMS_DOC);
   std::stringstream doc;

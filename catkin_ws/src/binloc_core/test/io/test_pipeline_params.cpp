@@ -9,8 +9,9 @@ using namespace binloc;
 
 TEST(PipelineParams, TheFileSetsItsThreeSectionsAndErrorsNameTheFileAndTheKey) {
   const std::string path = ::testing::TempDir() + "replay_params.yaml";
-  std::ofstream(path) << "likelihood: {band_low_hz: 400}\nfilter: {max_hypotheses: 16, likelihood_mixture: {pinna_trust: 0.5}}\n"
-                          "controller: {rotation_rate: 0.3}\n";
+  std::ofstream(path)
+      << "likelihood: {band_low_hz: 400}\nfilter: {max_hypotheses: 16, likelihood_mixture: {pinna_trust: 0.5}}\n"
+         "controller: {rotation_rate: 0.3}\n";
   const PipelineParams p = pipelineParamsFromYaml(path);
   EXPECT_DOUBLE_EQ(p.likelihood.band_low_hz, 400.0);
   EXPECT_EQ(p.filter.max_hypotheses, 16);

@@ -21,7 +21,9 @@ const HrtfSet& kemar() {
   return set;
 }
 
-Eigen::Vector2d at(double azimuth_rad, double r) { return r * Eigen::Vector2d(std::cos(azimuth_rad), std::sin(azimuth_rad)); }
+Eigen::Vector2d at(double azimuth_rad, double r) {
+  return r * Eigen::Vector2d(std::cos(azimuth_rad), std::sin(azimuth_rad));
+}
 
 double degDiff(double a, double b) { return std::abs(rad2deg(angleDiff(a, b))); }
 
@@ -73,14 +75,17 @@ TEST(AzimuthEstimator, FindsStaticSourcesAllRoundAtSnr20) {
   RendererParams rp;
   rp.snr_db = 20.0;
   const BandNoiseSource spectrum(fs, 1000, 1000, 0);
-  const auto source_psd = [&spectrum, distance](double f) { return spectrum.spectralDensity(f) / (distance * distance); };
+  const auto source_psd = [&spectrum, distance](double f) {
+    return spectrum.spectralDensity(f) / (distance * distance);
+  };
   int direct = 0, windows = 0;
   for (double deg = -177.3; deg < 180.0; deg += 5.0) {
     const double truth = deg2rad(deg);
     rp.noise_seed = static_cast<uint64_t>(deg + 1000);
     BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 11), rp);
-    const double crb = rad2deg(azimuthCrb(kemar(), truth, source_psd, 2.0 * ren.noiseStd() * ren.noiseStd() / fs,
-                                          est.windowFrames() / fs, est.params().band_low_hz, est.params().band_high_hz));
+    const double crb =
+        rad2deg(azimuthCrb(kemar(), truth, source_psd, 2.0 * ren.noiseStd() * ren.noiseStd() / fs,
+                           est.windowFrames() / fs, est.params().band_low_hz, est.params().band_high_hz));
     const double bound = std::max(2.0, 3.0 * crb);
     if (bound > 2.0) {
       EXPECT_LT(std::abs(90.0 - std::abs(deg)), 10.0) << deg << " deg: CRB " << crb;  // only near the axis
@@ -292,7 +297,8 @@ TEST(AzimuthEstimator, ReportsBadSamplesWithoutPoisoningItsState) {
   const double fs = kemar().sampleRate();
   AzimuthEstimator est(kemar(), fs);
   feedNoise(est, 0.01, 5, 1);
-  const double noise = est.process(std::vector<float>(2 * est.windowFrames(), 0.0f).data(), est.windowFrames()).noise_variance;
+  const double noise =
+      est.process(std::vector<float>(2 * est.windowFrames(), 0.0f).data(), est.windowFrames()).noise_variance;
   std::vector<float> x(2 * est.windowFrames(), 0.01f);
   x[17] = NAN;
   const WindowResult& r = est.process(x.data(), est.windowFrames());

@@ -9,9 +9,9 @@ namespace {
 
 // Reference values: chi-square upper quantiles from standard tables (chi2(2a)/2 = Gamma(a, 1)).
 TEST(GammaLaw, QuantilesMatchChiSquareTables) {
-  EXPECT_NEAR(2.0 * gammaUpperQuantile(0.5, 0.05), 3.841459, 1e-5);    // 1 dof
-  EXPECT_NEAR(2.0 * gammaUpperQuantile(5.0, 1e-3), 29.58830, 1e-4);    // 10 dof
-  EXPECT_NEAR(2.0 * gammaUpperQuantile(50.0, 1e-3), 149.4493, 1e-3);   // 100 dof
+  EXPECT_NEAR(2.0 * gammaUpperQuantile(0.5, 0.05), 3.841459, 1e-5);               // 1 dof
+  EXPECT_NEAR(2.0 * gammaUpperQuantile(5.0, 1e-3), 29.58830, 1e-4);               // 10 dof
+  EXPECT_NEAR(2.0 * gammaUpperQuantile(50.0, 1e-3), 149.4493, 1e-3);              // 100 dof
   EXPECT_NEAR(2.0 * gammaUpperQuantile(1.0, 0.01), -2.0 * std::log(0.01), 1e-9);  // exponential
 }
 

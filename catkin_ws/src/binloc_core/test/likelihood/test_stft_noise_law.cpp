@@ -20,7 +20,8 @@ TEST(StftNoiseLaw, EqualsExplicitLinearMap) {
   for (size_t i = 0; i < n; ++i) w[i] = 0.5 - 0.5 * std::cos(2 * kPi * i / n) + 0.1 * std::sin(static_cast<double>(i));
   const StftNoiseLaw law = stftNoiseLaw(w, hop, frames, lo, hi);
   const size_t samples = (frames - 1) * hop + n;
-  Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(frames * bins), static_cast<Eigen::Index>(samples));
+  Eigen::MatrixXcd a =
+      Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(frames * bins), static_cast<Eigen::Index>(samples));
   for (size_t t = 0; t < frames; ++t)
     for (size_t k = lo; k <= hi; ++k)
       for (size_t i = 0; i < n; ++i)

@@ -149,7 +149,8 @@ TEST(FrontEnds, TheComponentTheReplayAndTheSimulatorsChainGiveTheSamePosteriorEv
   params.likelihood = likelihoodParams();
   params.filter = filterParams();
   OfflinePipeline replay(hrtf, params);
-  for (size_t i = 0; i <= kWindow * kWindows / kChunk; ++i) replay.addPose(i * kChunk / kRate, head(i * kChunk / kRate));
+  for (size_t i = 0; i <= kWindow * kWindows / kChunk; ++i)
+    replay.addPose(i * kChunk / kRate, head(i * kChunk / kRate));
   StageChain chain(hrtf, params.likelihood, params.filter);
   ASSERT_EQ(chain.windowFrames(), kWindow);
 

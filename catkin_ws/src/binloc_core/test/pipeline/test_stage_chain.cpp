@@ -58,8 +58,8 @@ void expectPredicted(const Mixture& before, const Mixture& after, const Pose2& m
                      const FilterParams& p) {
   ASSERT_EQ(after.size(), before.size());
   const Eigen::Matrix2d rot = motion.rotation().transpose();
-  const double translation = p.odometry_translation_variance * std::hypot(motion.x, motion.y) +
-                             p.source_motion_density * dt;
+  const double translation =
+      p.odometry_translation_variance * std::hypot(motion.x, motion.y) + p.source_motion_density * dt;
   const double yaw = p.odometry_rotation_variance * std::abs(motion.yaw);
   for (size_t i = 0; i < before.size(); ++i) {
     const Eigen::Vector2d m = rot * (before[i].gaussian.mean - motion.translation());

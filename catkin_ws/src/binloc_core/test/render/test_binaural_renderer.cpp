@@ -44,7 +44,8 @@ double xcorrLag(const std::vector<float>& a, const std::vector<float>& b, int ma
   for (size_t i = 1; i < c.size(); ++i)
     if (c[i] > c[best]) best = i;
   double frac = 0.0;
-  if (best > 0 && best + 1 < c.size()) frac = 0.5 * (c[best - 1] - c[best + 1]) / (c[best - 1] - 2 * c[best] + c[best + 1]);
+  if (best > 0 && best + 1 < c.size())
+    frac = 0.5 * (c[best - 1] - c[best + 1]) / (c[best - 1] - 2 * c[best] + c[best + 1]);
   return static_cast<double>(best) - max_lag + frac;
 }
 
@@ -139,7 +140,8 @@ TEST(BinauralRenderer, MovingSourceMakesNoClicks) {
     auto x = channel(out, c);
     const size_t m = 16384;
     std::vector<float> seg(x.begin() + 2048, x.begin() + 2048 + m);
-    for (size_t i = 0; i < m; ++i) seg[i] *= static_cast<float>(0.5 - 0.5 * std::cos(2 * kPi * i / m));  // Hann: no leakage
+    for (size_t i = 0; i < m; ++i)
+      seg[i] *= static_cast<float>(0.5 - 0.5 * std::cos(2 * kPi * i / m));  // Hann: no leakage
     const auto X = realDft(seg.data(), m, m);
     double high = 0, total = 0;
     for (size_t k = 1; k < X.size(); ++k) {

@@ -14,7 +14,7 @@ TEST(BinauralRenderer, RenderDoesNotAllocate) {
   BinauralRenderer r(hrtf, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 1));
   std::vector<float> out(2 * 2205);
   r.render({1.0, 0.0}, {1.0, 0.0}, out.data(), 2205);  // first call primes the delay line
-  {  // the counter sees allocations (else this test could not fail)
+  {                                                    // the counter sees allocations (else this test could not fail)
     const long start = binloc_test::g_allocations.load();
     std::vector<float> probe(16);
     EXPECT_GT(binloc_test::g_allocations.load(), start);

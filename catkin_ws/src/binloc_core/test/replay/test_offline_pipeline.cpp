@@ -16,7 +16,8 @@ namespace {
 const Eigen::Vector2d kSource(1.2, 1.6);  // 2 m at 53 deg in the world
 
 const binloc::testing::Recording& turning() {
-  static const auto rec = binloc::testing::renderRecording(kSource, binloc::testing::turningHead(deg2rad(30.0)), 3.0, 21);
+  static const auto rec =
+      binloc::testing::renderRecording(kSource, binloc::testing::turningHead(deg2rad(30.0)), 3.0, 21);
   return rec;
 }
 
@@ -111,4 +112,3 @@ TEST(OfflinePipeline, EstimateCsvRowsFollowTheHeader) {
   writeEstimateRow(line, row);
   EXPECT_EQ(line.str(), "1.25,1.5,-0.5,0.04,0.01,0.09,0.3,3,2,4\n");
 }
-

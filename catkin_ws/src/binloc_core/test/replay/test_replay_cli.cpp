@@ -48,7 +48,8 @@ void writeTrajectory(const std::string& path, const std::vector<std::array<doubl
 
 std::vector<std::array<double, 4>> rowsOf(const Trajectory& tr) {
   std::vector<std::array<double, 4>> rows;
-  for (size_t i = 0; i < tr.size(); ++i) rows.push_back({tr.time(i), tr.pose(i).x, tr.pose(i).y, wrapAngle(tr.pose(i).yaw)});
+  for (size_t i = 0; i < tr.size(); ++i)
+    rows.push_back({tr.time(i), tr.pose(i).x, tr.pose(i).y, wrapAngle(tr.pose(i).yaw)});
   return rows;
 }
 
@@ -58,7 +59,8 @@ struct Files {
   std::vector<std::array<double, 4>> rows;
   double duration = 3.0;
   Files() {
-    const auto rec = binloc::testing::renderRecording(kSource, binloc::testing::turningHead(deg2rad(30.0)), duration, 31);
+    const auto rec =
+        binloc::testing::renderRecording(kSource, binloc::testing::turningHead(deg2rad(30.0)), duration, 31);
     writeWav(wav, resample(rec.audio, 48000.0), WavFormat::Int16);
     rows = rowsOf(rec.trajectory);
     writeTrajectory(trajectory, rows);
@@ -181,9 +183,9 @@ TEST(ReplayCli, RefusesBadTrajectories) {
   for (size_t i = 0; i < files().rows.size(); i += 5) sparse.push_back(files().rows[i]);  // 10 Hz
   auto shorter = files().rows;
   shorter.resize(shorter.size() / 2);
-  for (const auto& [rows, reason] : {std::make_pair(unsorted, std::string("sorted")),
-                                     std::make_pair(sparse, std::string("too sparse")),
-                                     std::make_pair(shorter, std::string("shorter than the audio"))}) {
+  for (const auto& [rows, reason] :
+       {std::make_pair(unsorted, std::string("sorted")), std::make_pair(sparse, std::string("too sparse")),
+        std::make_pair(shorter, std::string("shorter than the audio"))}) {
     const Result r = run(rows);
     EXPECT_NE(r.status, 0) << reason;
     EXPECT_TRUE(oneLine(r.err)) << r.err;

@@ -117,8 +117,8 @@ class World {
     joint.velocity = {neck_rate_};
     joint_pub_.publish(joint);
     const double since_start = (t0 - start_).toSec();
-    const bool tf_paused = tf_pause_after_ > 0.0 && since_start >= tf_pause_after_ &&
-                           since_start < tf_pause_after_ + tf_pause_for_;
+    const bool tf_paused =
+        tf_pause_after_ > 0.0 && since_start >= tf_pause_after_ && since_start < tf_pause_after_ + tf_pause_for_;
     if (index_ == 0) broadcast(head0, t0);
     if (!tf_paused) broadcast(head1, t0 + ros::Duration(dt));  // the next chunk's first sample: no repeated stamp
     const bool stopped = stop_after_ > 0.0 && (t0 - start_).toSec() > stop_after_;

@@ -33,7 +33,8 @@ struct Received {
 
 TEST(LcmMirror, CarriesTheSamePosteriorsAsTheRosTopic) {
   lcm::LCM lcm;
-  ASSERT_TRUE(lcm.good()) << "cannot open LCM (LCM_DEFAULT_URL=" << (getenv("LCM_DEFAULT_URL") ? getenv("LCM_DEFAULT_URL") : "") << ")";
+  ASSERT_TRUE(lcm.good()) << "cannot open LCM (LCM_DEFAULT_URL="
+                          << (getenv("LCM_DEFAULT_URL") ? getenv("LCM_DEFAULT_URL") : "") << ")";
   Received received;
   lcm.subscribe("BINLOC_POSTERIOR", &Received::onLcm, &received);
   ros::NodeHandle nh;

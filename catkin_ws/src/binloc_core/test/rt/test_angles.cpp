@@ -18,8 +18,8 @@ TEST(Angles, WrapIsInHalfOpenInterval) {
 TEST(Angles, FrontBackMirrorKeepsTheInterauralProjection) {
   for (double deg : {0.0, 30.0, 90.0, 135.0, -60.0, 180.0}) {
     const double t = deg2rad(deg), m = frontBackMirror(t);
-    EXPECT_NEAR(std::sin(m), std::sin(t), 1e-12) << deg;    // same lateral (ITD) coordinate
-    EXPECT_NEAR(std::cos(m), -std::cos(t), 1e-12) << deg;   // opposite side of the interaural axis
+    EXPECT_NEAR(std::sin(m), std::sin(t), 1e-12) << deg;   // same lateral (ITD) coordinate
+    EXPECT_NEAR(std::cos(m), -std::cos(t), 1e-12) << deg;  // opposite side of the interaural axis
   }
 }
 

@@ -29,8 +29,8 @@ TEST(Percentile, IsTheSampleAtTheNearestRank) {
 TEST(Percentile, P99OfAHundredIsTheSecondLargestAndOfTwoHundredTheThird) {
   std::vector<double> v;
   for (int i = 100; i >= 1; --i) v.push_back(i);  // 1..100, reversed
-  EXPECT_EQ(percentile(v, 0.99), 99.0);  // rank 99
-  EXPECT_EQ(percentile(v, 0.5), 50.0);   // rank 50
+  EXPECT_EQ(percentile(v, 0.99), 99.0);           // rank 99
+  EXPECT_EQ(percentile(v, 0.5), 50.0);            // rank 50
   for (int i = 101; i <= 200; ++i) v.push_back(i);
   EXPECT_EQ(percentile(v, 0.99), 198.0);  // rank 198 of 200
 }

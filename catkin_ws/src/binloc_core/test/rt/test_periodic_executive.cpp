@@ -107,10 +107,10 @@ TEST(PeriodicExecutive, ASkippedReleaseIsAMissOnlyForTheTasksDueInIt) {
     if (fast_runs++ == 0) g_t += 35 * kMs;
   });
   ex.addTask("slow", 2, [](std::int64_t) {});
-  EXPECT_EQ(ex.tick(0), 30 * kMs);  // the next run is cycle 3's, at 30 ms
+  EXPECT_EQ(ex.tick(0), 30 * kMs);               // the next run is cycle 3's, at 30 ms
   EXPECT_EQ(ex.stats()[0].deadline_misses, 3u);  // its own late end and cycles 1 and 2
   EXPECT_EQ(ex.stats()[1].deadline_misses, 2u);  // it ran in cycle 0 and ended late, skipped in 2
-  EXPECT_EQ(ex.tick(30 * kMs), 40 * kMs);  // cycle 3: "fast" only (5 ms late)
+  EXPECT_EQ(ex.tick(30 * kMs), 40 * kMs);        // cycle 3: "fast" only (5 ms late)
   EXPECT_EQ(ex.stats()[0].cycles, 2u);
   EXPECT_EQ(ex.stats()[1].cycles, 1u);
   EXPECT_EQ(ex.stats()[0].jitter_last_ns, 5 * kMs);
@@ -125,7 +125,7 @@ TEST(PeriodicExecutive, ABodyCanStartItsComputeTimeAfterAWait) {
   ex.addTask("t", 1, [&ex](std::int64_t) {
     g_t += 20 * kMs;  // waiting for input
     ex.markComputeStart(g_t);
-    g_t += 2 * kMs;   // the work
+    g_t += 2 * kMs;  // the work
   });
   ex.runCycle(0);
   const TaskStats& s = ex.stats()[0];
@@ -154,8 +154,8 @@ TEST(PeriodicExecutive, TheThreadKeepsAnAbsoluteGridAndCountsSkippedReleases) {
   // The 12 ms overrun of release 4 covered the whole period of at least release 4 + 5 ms,
   // which is skipped (no catch-up burst); each skipped release and the late run are misses.
   EXPECT_GE(releases[5] - releases[4], 10000000);
-  const std::int64_t skipped = (releases.back() - releases.front()) / 5000000 + 1 -
-                               static_cast<std::int64_t>(releases.size());
+  const std::int64_t skipped =
+      (releases.back() - releases.front()) / 5000000 + 1 - static_cast<std::int64_t>(releases.size());
   EXPECT_GE(skipped, 1);
   EXPECT_GE(static_cast<std::int64_t>(ex.stats()[0].deadline_misses), skipped + 1);
 }

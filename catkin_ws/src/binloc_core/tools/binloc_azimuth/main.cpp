@@ -40,8 +40,11 @@ bool parse(int argc, char** argv, Options& o, std::string& error) {
       error.clear();
       return false;
     }
-    std::string* target = arg == "--wav" ? &o.wav : arg == "--out" ? &o.out : arg == "--hrtf" ? &o.hrtf
-                        : arg == "--params" ? &o.params : nullptr;
+    std::string* target = arg == "--wav"      ? &o.wav
+                          : arg == "--out"    ? &o.out
+                          : arg == "--hrtf"   ? &o.hrtf
+                          : arg == "--params" ? &o.params
+                                              : nullptr;
     if (!target) {
       error = "unknown argument '" + arg + "'";
       return false;

@@ -49,7 +49,8 @@ std::vector<std::string> movingLinks(const TfLinks& links, const std::string& a,
 }
 
 // The longest time in [from, to] without a transform of `stamps` (sorted), and where it starts.
-double longestGap(const std::vector<ros::Time>& stamps, const ros::Time& from, const ros::Time& to, ros::Time& gap_start) {
+double longestGap(const std::vector<ros::Time>& stamps, const ros::Time& from, const ros::Time& to,
+                  ros::Time& gap_start) {
   double longest = 0.0;
   ros::Time previous = from;
   for (const ros::Time& t : stamps) {
@@ -122,7 +123,8 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
         throw fail(where() + ": " + std::to_string(msg->channel_count) + " channel(s), " +
                    std::to_string(msg->samples.size()) + " samples; binloc needs 2 (left, right)");
       if (chunks.empty()) {
-        if (!(msg->sample_rate > 0.0)) throw fail(where() + ": sample rate " + std::to_string(msg->sample_rate) + " Hz");
+        if (!(msg->sample_rate > 0.0))
+          throw fail(where() + ": sample rate " + std::to_string(msg->sample_rate) + " Hz");
         rec.audio.sample_rate = msg->sample_rate;
       } else {
         if (msg->sample_rate != rec.audio.sample_rate) {
@@ -148,15 +150,18 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
       return tf.canTransform(sel.world_frame, sel.head_frame, c.first);
     });
     if (kept == chunks.end())
-      throw fail("no " + chain + " in /tf, /tf_static during the audio (pick the frames with --world-frame, --head-frame)");
+      throw fail("no " + chain +
+                 " in /tf, /tf_static during the audio (pick the frames with --world-frame, --head-frame)");
     const ros::Time start = kept->first;  // t = 0
-    rec.audio.samples.erase(rec.audio.samples.begin(), rec.audio.samples.begin() + static_cast<std::ptrdiff_t>(kept->second));
+    rec.audio.samples.erase(rec.audio.samples.begin(),
+                            rec.audio.samples.begin() + static_cast<std::ptrdiff_t>(kept->second));
 
     const double duration = static_cast<double>(rec.audio.frames()) / rec.audio.sample_rate;
     for (int64_t k = 0; static_cast<double>(k) * kBagPosePeriod < duration + kBagPosePeriod; ++k) {
       const ros::Time stamp = start + ros::Duration().fromNSec(k * kPosePeriodNs);
       if (!tf.canTransform(sel.world_frame, sel.head_frame, stamp)) break;  // tf ends before the audio
-      rec.trajectory.append(static_cast<double>(k) * kBagPosePeriod, planarPose(tf.lookupTransform(sel.world_frame, sel.head_frame, stamp)));
+      rec.trajectory.append(static_cast<double>(k) * kBagPosePeriod,
+                            planarPose(tf.lookupTransform(sel.world_frame, sel.head_frame, stamp)));
     }
     const double covered = rec.trajectory.endTime() * rec.audio.sample_rate;
     if (covered < static_cast<double>(rec.audio.frames()))
@@ -171,9 +176,9 @@ BagRecording readBagRecording(const std::string& path, const BagSelection& sel) 
       const double gap = longestGap(stamps, start, end, gap_start);
       if (gap > sel.max_tf_gap) {
         std::ostringstream e;
-        e << chain << ": no transform " << links.parent[child] << " -> " << child << " for " << gap << " s after t = "
-          << (gap_start - start).toSec() << " s (the head pose would be interpolated across it; --max-tf-gap "
-          << sel.max_tf_gap << " s)";
+        e << chain << ": no transform " << links.parent[child] << " -> " << child << " for " << gap
+          << " s after t = " << (gap_start - start).toSec()
+          << " s (the head pose would be interpolated across it; --max-tf-gap " << sel.max_tf_gap << " s)";
         throw fail(e.str());
       }
     }

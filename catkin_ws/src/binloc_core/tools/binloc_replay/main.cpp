@@ -25,11 +25,12 @@
 namespace {
 
 const char* const kUsage =
-    "usage: binloc_replay (--wav IN.wav --trajectory TRAJ.csv | --bag IN.bag [--audio-topic TOPIC] [--world-frame FRAME] "
+    "usage: binloc_replay (--wav IN.wav --trajectory TRAJ.csv | --bag IN.bag [--audio-topic TOPIC] [--world-frame "
+    "FRAME] "
     "[--head-frame FRAME] [--max-tf-gap S]) --out EST.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
 
-const std::vector<std::string> kOptions = {"--wav",         "--trajectory",  "--bag",        "--audio-topic",
-                                           "--world-frame", "--head-frame", "--max-tf-gap", "--out", "--hrtf", "--params"};
+const std::vector<std::string> kOptions = {"--wav",        "--trajectory", "--bag", "--audio-topic", "--world-frame",
+                                           "--head-frame", "--max-tf-gap", "--out", "--hrtf",        "--params"};
 
 std::map<std::string, std::string> parseArguments(int argc, char** argv) {
   std::map<std::string, std::string> args;
@@ -49,7 +50,8 @@ std::map<std::string, std::string> parseArguments(int argc, char** argv) {
     throw std::runtime_error(std::string("--bag replaces --wav and --trajectory; give one or the other; ") + kUsage);
   for (const char* bag_only : {"--audio-topic", "--world-frame", "--head-frame", "--max-tf-gap"})
     if (!bag && args.count(bag_only)) throw std::runtime_error(std::string(bag_only) + " needs --bag; " + kUsage);
-  for (const char* required : bag ? std::vector<const char*>{"--out"} : std::vector<const char*>{"--wav", "--trajectory", "--out"})
+  for (const char* required :
+       bag ? std::vector<const char*>{"--out"} : std::vector<const char*>{"--wav", "--trajectory", "--out"})
     if (!args.count(required)) throw std::runtime_error(std::string("missing ") + required + "; " + kUsage);
   return args;
 }

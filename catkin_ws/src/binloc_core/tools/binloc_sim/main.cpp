@@ -47,15 +47,20 @@ int main(int argc, char** argv) {
     }
     if (i + 1 >= argc) fail("option " + a + " needs a value\n" + kUsage);
     const std::string v = argv[++i];
-    if (a == "--scenario") scenario_path = v;
-    else if (a == "--strategy") strategy = v;
-    else if (a == "--out") out_path = v;
-    else if (a == "--hypotheses") hyp_path = v;
+    if (a == "--scenario")
+      scenario_path = v;
+    else if (a == "--strategy")
+      strategy = v;
+    else if (a == "--out")
+      out_path = v;
+    else if (a == "--hypotheses")
+      hyp_path = v;
     else if (a == "--seed") {
       char* end = nullptr;
       seed = std::strtoll(v.c_str(), &end, 10);
       if (*end != '\0' || seed < 0) fail("--seed: '" + v + "' is not a non-negative integer");
-    } else fail("unknown option " + a + "\n" + kUsage);
+    } else
+      fail("unknown option " + a + "\n" + kUsage);
   }
   if (scenario_path.empty() || strategy.empty() || out_path.empty() || seed < 0)
     fail(std::string("--scenario, --strategy, --seed and --out are required\n") + kUsage);
@@ -77,8 +82,8 @@ int main(int argc, char** argv) {
     }
     const Summary s = sim.run([&](const StepRecord& r, const GmSrUkf& filter) {
       const bool ok = r.initialised;
-      out << csvNumber(r.t) << ',' << csvNumber(r.head.x) << ',' << csvNumber(r.head.y) << ','
-          << csvNumber(r.head.yaw) << ',' << csvNumber(r.neck) << ',' << csvNumber(r.source_in_head.x()) << ','
+      out << csvNumber(r.t) << ',' << csvNumber(r.head.x) << ',' << csvNumber(r.head.y) << ',' << csvNumber(r.head.yaw)
+          << ',' << csvNumber(r.neck) << ',' << csvNumber(r.source_in_head.x()) << ','
           << csvNumber(r.source_in_head.y()) << ',' << (r.active ? 1 : 0) << ',' << r.hypotheses << ','
           << (ok ? csvNumber(r.estimate.mean.x()) : "") << ',' << (ok ? csvNumber(r.estimate.mean.y()) : "") << ','
           << (ok ? csvNumber(r.estimate.cov(0, 0)) : "") << ',' << (ok ? csvNumber(r.estimate.cov(0, 1)) : "") << ','
@@ -95,8 +100,8 @@ int main(int argc, char** argv) {
         const Eigen::Vector2d p = r.head.transform(m[i].gaussian.mean);
         const Eigen::Matrix2d c = rot * m[i].gaussian.cov * rot.transpose();
         hyp << csvNumber(r.t) << ',' << i << ',' << csvNumber(m[i].weight) << ',' << csvNumber(p.x()) << ','
-            << csvNumber(p.y()) << ',' << csvNumber(c(0, 0)) << ',' << csvNumber(c(0, 1)) << ','
-            << csvNumber(c(1, 1)) << '\n';
+            << csvNumber(p.y()) << ',' << csvNumber(c(0, 0)) << ',' << csvNumber(c(0, 1)) << ',' << csvNumber(c(1, 1))
+            << '\n';
       }
     });
     Summary full = s;

@@ -14,9 +14,12 @@ using binloc::rt::monotonicNowNs;
 
 snd_pcm_format_t alsaFormat(SampleFormat format) {
   switch (format) {
-    case SampleFormat::kS16LE: return SND_PCM_FORMAT_S16_LE;
-    case SampleFormat::kS32LE: return SND_PCM_FORMAT_S32_LE;
-    case SampleFormat::kFloatLE: return SND_PCM_FORMAT_FLOAT_LE;
+    case SampleFormat::kS16LE:
+      return SND_PCM_FORMAT_S16_LE;
+    case SampleFormat::kS32LE:
+      return SND_PCM_FORMAT_S32_LE;
+    case SampleFormat::kFloatLE:
+      return SND_PCM_FORMAT_FLOAT_LE;
   }
   return SND_PCM_FORMAT_UNKNOWN;
 }
@@ -26,10 +29,14 @@ constexpr int kWaitMs = 50;  // bound on how long a stop request waits
 // The error a read would return in this state (snd_pcm_wait does not say it when it wakes).
 int stateError(snd_pcm_t* pcm) {
   switch (snd_pcm_state(pcm)) {
-    case SND_PCM_STATE_XRUN: return -EPIPE;
-    case SND_PCM_STATE_SUSPENDED: return -ESTRPIPE;
-    case SND_PCM_STATE_DISCONNECTED: return -ENODEV;
-    default: return 0;
+    case SND_PCM_STATE_XRUN:
+      return -EPIPE;
+    case SND_PCM_STATE_SUSPENDED:
+      return -ESTRPIPE;
+    case SND_PCM_STATE_DISCONNECTED:
+      return -ENODEV;
+    default:
+      return 0;
   }
 }
 
@@ -135,8 +142,7 @@ std::string AlsaCapture::configure(OpenStatus* status) {
   snd_pcm_uframes_t buffer = config_.buffer_frames ? config_.buffer_frames : 8 * period;
   int dir = 0;
   if (snd_pcm_hw_params_set_period_size_near(pcm_, hw, &period, &dir) < 0 ||
-      snd_pcm_hw_params_set_buffer_size_near(pcm_, hw, &buffer) < 0 ||
-      (err = snd_pcm_hw_params(pcm_, hw)) < 0) {
+      snd_pcm_hw_params_set_buffer_size_near(pcm_, hw, &buffer) < 0 || (err = snd_pcm_hw_params(pcm_, hw)) < 0) {
     *status = OpenStatus::kUnsupported;
     return dev + "refuses a period of " + std::to_string(period) + " and a buffer of " + std::to_string(buffer) +
            " frames: " + snd_strerror(err);
@@ -204,7 +210,8 @@ AlsaCapture::ReadStatus AlsaCapture::read(float* out, ChunkInfo* info, const std
       if (w > 0) continue;
       if (w == 0) {
         if (monotonicNowNs() - last_data_ns > static_cast<int64_t>(config_.device_timeout_s * 1e9)) {
-          *error = "no data from device '" + config_.device + "' for " + std::to_string(config_.device_timeout_s) + " s";
+          *error =
+              "no data from device '" + config_.device + "' for " + std::to_string(config_.device_timeout_s) + " s";
           return ReadStatus::kDeviceLost;
         }
         continue;

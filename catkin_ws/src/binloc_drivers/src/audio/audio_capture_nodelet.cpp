@@ -136,17 +136,19 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
         std::string why;
         const AlsaCapture::OpenStatus status = capture_->open(&why);
         if (status != AlsaCapture::OpenStatus::kOk) {
-          reportError(why + (status == AlsaCapture::OpenStatus::kUnsupported
-                                 ? " (fix sample_rate/format/channels)" : ""),
-                      backoff);
+          reportError(
+              why + (status == AlsaCapture::OpenStatus::kUnsupported ? " (fix sample_rate/format/channels)" : ""),
+              backoff);
           waitFor(backoff);
           backoff = std::min(2.0 * backoff, backoff_max_);
           continue;
         }
         backoff = backoff_min_;
-        NODELET_INFO("AudioCaptureNodelet: capturing from '%s': %s, %u Hz, %u channels, chunk %u, "
-                     "period %u, buffer %u frames", c.device.c_str(), audio::formatName(c.format), c.rate,
-                     c.channels, c.chunk_frames, capture_->periodFrames(), capture_->bufferFrames());
+        NODELET_INFO(
+            "AudioCaptureNodelet: capturing from '%s': %s, %u Hz, %u channels, chunk %u, "
+            "period %u, buffer %u frames",
+            c.device.c_str(), audio::formatName(c.format), c.rate, c.channels, c.chunk_frames, capture_->periodFrames(),
+            capture_->bufferFrames());
         setState("capturing", false);
         snapshotDevice();
       }
@@ -166,8 +168,9 @@ class AudioCaptureNodelet : public nodelet::Nodelet {
       const ros::Time ros_now = ros::Time::now();
       const int64_t mono_now = (mono_before + binloc::rt::monotonicNowNs()) / 2;
       if (ros_now.isZero()) {  // simulated time before the first /clock: no stamp to give
-        NODELET_WARN_THROTTLE(5.0, "AudioCaptureNodelet: ROS time is not running yet (use_sim_time without "
-                                   "/clock?); dropping audio");
+        NODELET_WARN_THROTTLE(5.0,
+                              "AudioCaptureNodelet: ROS time is not running yet (use_sim_time without "
+                              "/clock?); dropping audio");
         continue;
       }
       msg->header.stamp.fromNSec(

@@ -18,20 +18,18 @@ namespace audio {
 using binloc::rt::monotonicNowNs;
 
 FakeAudioDevice::FakeAudioDevice(const FakeAudioConfig& config) : config_(config) {
-  if (config.shm_name.size() < 2 || config.shm_name[0] != '/' ||
-      config.shm_name.find('/', 1) != std::string::npos) {
+  if (config.shm_name.size() < 2 || config.shm_name[0] != '/' || config.shm_name.find('/', 1) != std::string::npos) {
     throw std::runtime_error("fake audio device: shm name '" + config.shm_name +
                              "' must be '/' followed by a name without '/'");
   }
   if (config.rate < 8000 || config.rate > 384000 || config.channels < 1 || config.channels > 64) {
-    throw std::runtime_error("fake audio device: rate " + std::to_string(config.rate) +
-                             " Hz and channels " + std::to_string(config.channels) +
-                             " must be in [8000, 384000] and [1, 64]");
+    throw std::runtime_error("fake audio device: rate " + std::to_string(config.rate) + " Hz and channels " +
+                             std::to_string(config.channels) + " must be in [8000, 384000] and [1, 64]");
   }
   const double capacity = std::ceil(config.ring_seconds * config.rate);
   if (!(capacity >= 1024 && capacity <= (1u << 26))) {
-    throw std::runtime_error("fake audio device: ring_seconds gives a ring of " +
-                             std::to_string(capacity) + " frames; use 1024 to 2^26");
+    throw std::runtime_error("fake audio device: ring_seconds gives a ring of " + std::to_string(capacity) +
+                             " frames; use 1024 to 2^26");
   }
   frame_bytes_ = config.channels * bytesPerSample(config.format);
   const auto capacity_frames = static_cast<uint32_t>(capacity);
@@ -47,16 +45,15 @@ FakeAudioDevice::FakeAudioDevice(const FakeAudioConfig& config) : config_(config
     const int err = errno;
     close(fd);
     shm_unlink(config.shm_name.c_str());
-    throw std::runtime_error("fake audio device: cannot size shared memory '" + config.shm_name +
-                             "' to " + std::to_string(map_bytes_) + " bytes: " + strerror(err));
+    throw std::runtime_error("fake audio device: cannot size shared memory '" + config.shm_name + "' to " +
+                             std::to_string(map_bytes_) + " bytes: " + strerror(err));
   }
   void* map = mmap(nullptr, map_bytes_, PROT_READ | PROT_WRITE, MAP_SHARED, fd, 0);
   close(fd);
   if (map == MAP_FAILED) {
     const int err = errno;
     shm_unlink(config.shm_name.c_str());
-    throw std::runtime_error("fake audio device: cannot map shared memory: " +
-                             std::string(strerror(err)));
+    throw std::runtime_error("fake audio device: cannot map shared memory: " + std::string(strerror(err)));
   }
   // ftruncate zero-fills: every atomic starts at 0, the ring holds silence.
   header_ = new (map) FakeAudioHeader;
@@ -78,9 +75,7 @@ FakeAudioDevice::~FakeAudioDevice() {
   shm_unlink(config_.shm_name.c_str());
 }
 
-uint64_t FakeAudioDevice::deviceFrame() const {
-  return framesAt(header_->epoch_ns, header_->rate, monotonicNowNs());
-}
+uint64_t FakeAudioDevice::deviceFrame() const { return framesAt(header_->epoch_ns, header_->rate, monotonicNowNs()); }
 
 size_t FakeAudioDevice::framesDue(size_t lead_frames) {
   const uint64_t now = deviceFrame();
@@ -93,9 +88,7 @@ size_t FakeAudioDevice::framesDue(size_t lead_frames) {
   return static_cast<size_t>(target - std::min(target, writtenFrames()));
 }
 
-size_t FakeAudioDevice::write(const void* interleaved, size_t frames) {
-  return writeBytes(interleaved, frames);
-}
+size_t FakeAudioDevice::write(const void* interleaved, size_t frames) { return writeBytes(interleaved, frames); }
 
 size_t FakeAudioDevice::writeSilence(size_t frames) { return writeBytes(nullptr, frames); }
 

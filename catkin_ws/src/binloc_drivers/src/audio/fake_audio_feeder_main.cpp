@@ -62,8 +62,8 @@ int checkRaw(const std::string& path, SampleFormat format, uint32_t channels) {
   for (size_t f = 0; f < frames; ++f) {
     for (uint32_t c = 0; c < channels; ++c) {
       if (samples[f * channels + c] != patternValue(format, m + f, c)) {
-        fprintf(stderr, "%s: frame %zu channel %u differs from the pattern (capture not contiguous)\n",
-                path.c_str(), f, c);
+        fprintf(stderr, "%s: frame %zu channel %u differs from the pattern (capture not contiguous)\n", path.c_str(), f,
+                c);
         return 1;
       }
     }
@@ -76,14 +76,12 @@ int checkRaw(const std::string& path, SampleFormat format, uint32_t channels) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> opt = {{"--shm", "/binloc_fake_audio"}, {"--format", "S16_LE"},
-                                            {"--rate", "44100"}, {"--channels", "2"},
-                                            {"--signal", "pattern"}, {"--lead-ms", "20"},
-                                            {"--duration", "0"}};
-  const std::vector<std::string> known = {"--shm", "--format", "--rate", "--channels", "--signal",
-                                          "--lead-ms", "--duration", "--stall-at", "--stall-for",
-                                          "--gap-at", "--gap-for", "--suspend-at", "--suspend-for",
-                                          "--check-raw"};
+  std::map<std::string, std::string> opt = {
+      {"--shm", "/binloc_fake_audio"}, {"--format", "S16_LE"}, {"--rate", "44100"}, {"--channels", "2"},
+      {"--signal", "pattern"},         {"--lead-ms", "20"},    {"--duration", "0"}};
+  const std::vector<std::string> known = {"--shm",     "--format",     "--rate",        "--channels",  "--signal",
+                                          "--lead-ms", "--duration",   "--stall-at",    "--stall-for", "--gap-at",
+                                          "--gap-for", "--suspend-at", "--suspend-for", "--check-raw"};
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("__", 0) == 0) continue;  // roslaunch's __name:=, __log:=

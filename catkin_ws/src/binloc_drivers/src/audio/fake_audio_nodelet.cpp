@@ -219,8 +219,9 @@ class FakeAudioNodelet : public nodelet::Nodelet {
       return;
     }
     const uint64_t missed = device_->missedFrames();
-    stat.summary(missed > reported_missed_ ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
-                 missed > reported_missed_ ? "the renderer fell behind the card (gap of silence)" : "rendering");
+    stat.summary(
+        missed > reported_missed_ ? diagnostic_msgs::DiagnosticStatus::WARN : diagnostic_msgs::DiagnosticStatus::OK,
+        missed > reported_missed_ ? "the renderer fell behind the card (gap of silence)" : "rendering");
     reported_missed_ = missed;
     {
       std::lock_guard<std::mutex> lock(mutex_);

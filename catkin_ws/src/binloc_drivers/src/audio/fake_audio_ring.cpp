@@ -51,15 +51,13 @@ int FakeAudioRingReader::open(const std::string& name, std::string* why) {
   auto* header = static_cast<FakeAudioHeader*>(map);
   SampleFormat format{};
   const bool valid = header->magic.load(std::memory_order_acquire) == kFakeAudioMagic &&
-                     header->version == kFakeAudioVersion && header->channels > 0 &&
-                     header->rate > 0 && header->capacity_frames > 0 &&
-                     formatFromCode(header->format, &format) &&
-                     segmentBytes(format, header->channels, header->capacity_frames) <=
-                         static_cast<size_t>(st.st_size);
+                     header->version == kFakeAudioVersion && header->channels > 0 && header->rate > 0 &&
+                     header->capacity_frames > 0 && formatFromCode(header->format, &format) &&
+                     segmentBytes(format, header->channels, header->capacity_frames) <= static_cast<size_t>(st.st_size);
   if (!valid) {
     munmap(map, static_cast<size_t>(st.st_size));
-    *why = "shared memory '" + name + "' is not a fake audio device of version " +
-           std::to_string(kFakeAudioVersion) + " (or is still being created)";
+    *why = "shared memory '" + name + "' is not a fake audio device of version " + std::to_string(kFakeAudioVersion) +
+           " (or is still being created)";
     return -ENODEV;
   }
   header_ = header;
@@ -87,8 +85,7 @@ size_t FakeAudioRingReader::copyFrames(uint64_t first, size_t frames, void* dst)
   }
   // The writer may have lapped us while we copied (only if we read a whole ring late).
   const uint64_t written_after = header_->written_frames.load(std::memory_order_acquire);
-  const uint64_t safe_begin =
-      std::clamp(written_after > capacity ? written_after - capacity : 0, copy_begin, copy_end);
+  const uint64_t safe_begin = std::clamp(written_after > capacity ? written_after - capacity : 0, copy_begin, copy_end);
   // Zero what is not valid: [first, copy_begin) read too late or too early, [copy_begin,
   // safe_begin) lapped during the copy, [copy_end, end) not yet written.
   memset(out, 0, (safe_begin - first) * frame_bytes_);

@@ -27,11 +27,11 @@
 
 namespace {
 
+using binloc::rt::monotonicNowNs;
 using binloc_drivers::audio::FakeAudioHeader;
 using binloc_drivers::audio::FakeAudioRingReader;
-using binloc_drivers::audio::SampleFormat;
 using binloc_drivers::audio::framesAt;
-using binloc::rt::monotonicNowNs;
+using binloc_drivers::audio::SampleFormat;
 
 struct FakePcm {
   snd_pcm_ioplug_t io{};
@@ -115,8 +115,8 @@ snd_pcm_sframes_t fakePointer(snd_pcm_ioplug_t* io) {
   return static_cast<snd_pcm_sframes_t>(p.hw_frames % io->buffer_size);
 }
 
-snd_pcm_sframes_t fakeTransfer(snd_pcm_ioplug_t* io, const snd_pcm_channel_area_t* areas,
-                               snd_pcm_uframes_t offset, snd_pcm_uframes_t size) {
+snd_pcm_sframes_t fakeTransfer(snd_pcm_ioplug_t* io, const snd_pcm_channel_area_t* areas, snd_pcm_uframes_t offset,
+                               snd_pcm_uframes_t size) {
   FakePcm& p = *self(io);
   // RW interleaved: one area whose step is the frame; channel 0 starts the frame.
   auto* dst = static_cast<unsigned char*>(areas[0].addr) + (areas[0].first + areas[0].step * offset) / 8;
@@ -138,8 +138,8 @@ int fakePollRevents(snd_pcm_ioplug_t* io, struct pollfd* pfd, unsigned int nfds,
   const uint64_t appl = p.appl_frames.load(std::memory_order_relaxed);
   const uint64_t avail = capturedSinceStart(p, now) - appl;
   const int64_t suspend_end = h.suspend_end_ns.load(std::memory_order_acquire);
-  const bool suspended = now >= h.suspend_begin_ns.load(std::memory_order_relaxed) &&
-                         now < suspend_end && suspend_end != p.reported_suspend_end_ns;
+  const bool suspended = now >= h.suspend_begin_ns.load(std::memory_order_relaxed) && now < suspend_end &&
+                         suspend_end != p.reported_suspend_end_ns;
   if (io->state != SND_PCM_STATE_RUNNING || avail >= p.avail_min || suspended ||
       h.alive.load(std::memory_order_relaxed) == 0) {
     *revents = POLLIN;  // the timerfd stays readable until the reader has caught up
@@ -195,9 +195,8 @@ int fakeClose(snd_pcm_ioplug_t* io) {
 
 void fakeDump(snd_pcm_ioplug_t* io, snd_output_t* out) {
   const FakeAudioHeader& h = self(io)->ring.header();
-  snd_output_printf(out, "binloc fake sound card: %u Hz, %u channels, ring %u frames, underruns %llu\n",
-                    h.rate, h.channels, h.capacity_frames,
-                    static_cast<unsigned long long>(h.underrun_frames.load()));
+  snd_output_printf(out, "binloc fake sound card: %u Hz, %u channels, ring %u frames, underruns %llu\n", h.rate,
+                    h.channels, h.capacity_frames, static_cast<unsigned long long>(h.underrun_frames.load()));
 }
 
 const snd_pcm_ioplug_callback_t kCallbacks = [] {
@@ -217,9 +216,12 @@ const snd_pcm_ioplug_callback_t kCallbacks = [] {
 
 snd_pcm_format_t alsaFormat(SampleFormat format) {
   switch (format) {
-    case SampleFormat::kS16LE: return SND_PCM_FORMAT_S16_LE;
-    case SampleFormat::kS32LE: return SND_PCM_FORMAT_S32_LE;
-    case SampleFormat::kFloatLE: return SND_PCM_FORMAT_FLOAT_LE;
+    case SampleFormat::kS16LE:
+      return SND_PCM_FORMAT_S16_LE;
+    case SampleFormat::kS32LE:
+      return SND_PCM_FORMAT_S32_LE;
+    case SampleFormat::kFloatLE:
+      return SND_PCM_FORMAT_FLOAT_LE;
   }
   return SND_PCM_FORMAT_UNKNOWN;
 }

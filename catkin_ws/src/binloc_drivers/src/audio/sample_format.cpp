@@ -28,8 +28,8 @@ const FormatInfo& info(SampleFormat format) {
 
 // One conversion loop per source type, so that the per-sample work is a load and a multiply.
 template <typename T>
-void convert(const T* in, size_t frames, unsigned device_channels,
-             const std::vector<unsigned>& channel_map, float scale, float* out) {
+void convert(const T* in, size_t frames, unsigned device_channels, const std::vector<unsigned>& channel_map,
+             float scale, float* out) {
   const size_t out_channels = channel_map.size();
   for (size_t f = 0; f < frames; ++f) {
     const T* frame = in + f * device_channels;
@@ -94,13 +94,11 @@ void convertToFloat(SampleFormat format, const void* in, size_t frames, unsigned
                     const std::vector<unsigned>& channel_map, float* out) {
   switch (format) {
     case SampleFormat::kS16LE:
-      convert(static_cast<const int16_t*>(in), frames, device_channels, channel_map,
-              1.0f / 32768.0f, out);
+      convert(static_cast<const int16_t*>(in), frames, device_channels, channel_map, 1.0f / 32768.0f, out);
       break;
     case SampleFormat::kS32LE:
       // int32 -> float rounds once to the 24-bit mantissa; the power-of-two scale is exact.
-      convert(static_cast<const int32_t*>(in), frames, device_channels, channel_map,
-              1.0f / 2147483648.0f, out);
+      convert(static_cast<const int32_t*>(in), frames, device_channels, channel_map, 1.0f / 2147483648.0f, out);
       break;
     case SampleFormat::kFloatLE:
       convert(static_cast<const float*>(in), frames, device_channels, channel_map, 1.0f, out);
@@ -110,9 +108,13 @@ void convertToFloat(SampleFormat format, const void* in, size_t frames, unsigned
 
 size_t convertFromFloat(SampleFormat format, const float* in, size_t samples, void* out) {
   switch (format) {
-    case SampleFormat::kS16LE: return quantise(in, samples, static_cast<int16_t*>(out));
-    case SampleFormat::kS32LE: return quantise(in, samples, static_cast<int32_t*>(out));
-    case SampleFormat::kFloatLE: memcpy(out, in, samples * sizeof(float)); return 0;
+    case SampleFormat::kS16LE:
+      return quantise(in, samples, static_cast<int16_t*>(out));
+    case SampleFormat::kS32LE:
+      return quantise(in, samples, static_cast<int32_t*>(out));
+    case SampleFormat::kFloatLE:
+      memcpy(out, in, samples * sizeof(float));
+      return 0;
   }
   return 0;
 }

@@ -29,9 +29,21 @@ void writePattern(SampleFormat format, uint32_t channels, uint64_t first_frame, 
       const uint64_t h = hash(first_frame + f, c);
       unsigned char* dst = bytes + (f * channels + c) * sample_bytes;
       switch (format) {
-        case SampleFormat::kS16LE: { const int16_t v = s16(h); memcpy(dst, &v, 2); break; }
-        case SampleFormat::kS32LE: { const int32_t v = s32(h); memcpy(dst, &v, 4); break; }
-        case SampleFormat::kFloatLE: { const float v = f32(h); memcpy(dst, &v, 4); break; }
+        case SampleFormat::kS16LE: {
+          const int16_t v = s16(h);
+          memcpy(dst, &v, 2);
+          break;
+        }
+        case SampleFormat::kS32LE: {
+          const int32_t v = s32(h);
+          memcpy(dst, &v, 4);
+          break;
+        }
+        case SampleFormat::kFloatLE: {
+          const float v = f32(h);
+          memcpy(dst, &v, 4);
+          break;
+        }
       }
     }
   }
@@ -40,15 +52,18 @@ void writePattern(SampleFormat format, uint32_t channels, uint64_t first_frame, 
 float patternValue(SampleFormat format, uint64_t frame, uint32_t channel) {
   const uint64_t h = hash(frame, channel);
   switch (format) {
-    case SampleFormat::kS16LE: return static_cast<float>(s16(h)) / 32768.0f;
-    case SampleFormat::kS32LE: return static_cast<float>(static_cast<double>(s32(h)) / 2147483648.0);
-    case SampleFormat::kFloatLE: return f32(h);
+    case SampleFormat::kS16LE:
+      return static_cast<float>(s16(h)) / 32768.0f;
+    case SampleFormat::kS32LE:
+      return static_cast<float>(static_cast<double>(s32(h)) / 2147483648.0);
+    case SampleFormat::kFloatLE:
+      return f32(h);
   }
   return 0.0f;
 }
 
-bool findPatternFrame(SampleFormat format, uint32_t channels, const float* samples, size_t frames,
-                      uint64_t lo, uint64_t hi, uint64_t* m) {
+bool findPatternFrame(SampleFormat format, uint32_t channels, const float* samples, size_t frames, uint64_t lo,
+                      uint64_t hi, uint64_t* m) {
   for (uint64_t candidate = lo; candidate <= hi; ++candidate) {
     bool match = true;
     for (size_t f = 0; f < frames && match; ++f) {

@@ -45,8 +45,8 @@
 namespace binloc_drivers {
 namespace {
 
-geometry_msgs::TransformStamped toTransform(const binloc::Pose2& p, const std::string& parent,
-                                            const std::string& child, const ros::Time& stamp) {
+geometry_msgs::TransformStamped toTransform(const binloc::Pose2& p, const std::string& parent, const std::string& child,
+                                            const ros::Time& stamp) {
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = parent;
@@ -89,9 +89,10 @@ class SimWorldNodelet : public nodelet::Nodelet {
     if (!(rate > 0.0) || (base != "holonomic" && base != "differential") || spec.actuation_noise < 0.0 ||
         spec.odometry_translation_std < 0.0 || spec.odometry_rotation_std < 0.0 || !(cmd_timeout_ > 0.0) ||
         !(tf_pause_s_ >= 0.0)) {
-      NODELET_FATAL("SimWorld: bad parameters: rate must be > 0 (got %g), base holonomic or differential "
-                    "(got '%s'), noises >= 0, cmd_timeout > 0, tf_pause_s >= 0; the world does not run",
-                    rate, base.c_str());
+      NODELET_FATAL(
+          "SimWorld: bad parameters: rate must be > 0 (got %g), base holonomic or differential "
+          "(got '%s'), noises >= 0, cmd_timeout > 0, tf_pause_s >= 0; the world does not run",
+          rate, base.c_str());
       return;
     }
     spec.differential = base == "differential";
@@ -213,7 +214,7 @@ class SimWorldNodelet : public nodelet::Nodelet {
   double cmd_timeout_ = 0.5, dt_ = 0.01, tf_pause_s_ = 1.0;
   std::mutex mutex_;  // guards the callbacks' state below, read by the step timer
   Eigen::Vector2d source_{2.0, 0.0};
-  binloc::JointArray joints_;                            // the drives' true angles
+  binloc::JointArray joints_;                                  // the drives' true angles
   std::vector<binloc::JointSpec> chain_{binloc::JointSpec{}};  // the yaw joint moves the head
   geometry_msgs::Twist cmd_;
   ros::Time cmd_stamp_, tf_resume_;

@@ -24,9 +24,10 @@ class TestSignalNodelet : public nodelet::Nodelet {
     int seed = 1;
     pnh.param("seed", seed, 1);
     if (sample_rate_ <= 0.0 || chunk_frames_ <= 0 || delay_samples_ < 0 || gap_every_chunks_ < 0) {
-      NODELET_FATAL("TestSignalNodelet: sample_rate and chunk_frames must be > 0, delay_samples and "
-                    "gap_every_chunks >= 0 (got %g, %d, %d, %d); not publishing",
-                    sample_rate_, chunk_frames_, delay_samples_, gap_every_chunks_);
+      NODELET_FATAL(
+          "TestSignalNodelet: sample_rate and chunk_frames must be > 0, delay_samples and "
+          "gap_every_chunks >= 0 (got %g, %d, %d, %d); not publishing",
+          sample_rate_, chunk_frames_, delay_samples_, gap_every_chunks_);
       return;
     }
     rng_.seed(static_cast<unsigned>(seed));

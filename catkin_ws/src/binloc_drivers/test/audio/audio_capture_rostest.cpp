@@ -140,7 +140,8 @@ void expectContiguousAndExact(Recorder& rec, size_t begin, size_t end, uint64_t 
     for (size_t s = 0; s < msg->samples.size(); ++s) {
       // Exact: int16 / 32768 and float are exact, and the S32 path and patternValue both round
       // x / 2^31 to the nearest float once.
-      ASSERT_EQ(msg->samples[s], patternValue(g_format, m + offset + s / kChannels, static_cast<uint32_t>(s % kChannels)))
+      ASSERT_EQ(msg->samples[s],
+                patternValue(g_format, m + offset + s / kChannels, static_cast<uint32_t>(s % kChannels)))
           << "message " << i << " sample " << s;
     }
   }
@@ -156,8 +157,8 @@ void expectStampsOnTheCardsClock(Recorder& rec, size_t begin, size_t end, uint64
   }
   std::sort(errors_ms.begin(), errors_ms.end());
   const double median = errors_ms[errors_ms.size() / 2];
-  printf("stamp error vs. the card's clock over %zu chunks: min %.3f, median %.3f, max %.3f ms\n",
-         errors_ms.size(), errors_ms.front(), median, errors_ms.back());
+  printf("stamp error vs. the card's clock over %zu chunks: min %.3f, median %.3f, max %.3f ms\n", errors_ms.size(),
+         errors_ms.front(), median, errors_ms.back());
   // The stamp is good to a frame (23 us) plus the reading of two clocks; a preempted reader
   // (2 busy cores) can lose a few ms on single chunks, never on the median.
   EXPECT_LT(std::fabs(median), 0.2);
@@ -184,7 +185,7 @@ TEST_F(AudioCaptureFake, BitExactContiguousAndStamped) {
   Recorder rec(nh_);
   ASSERT_TRUE(rec.waitFor(1, 15.0)) << "no audio on " << g_topic << " (the nodelet reopens the card with back-off)";
   ASSERT_TRUE(rec.waitFor(151, 5.0));  // 1.5 s
-  const size_t begin = 1;  // the first message may have been read while the ring was filling
+  const size_t begin = 1;              // the first message may have been read while the ring was filling
   const uint64_t m = locate(rec, begin, producer.device());
   EXPECT_EQ(rec.at(begin)->samples.size(), 441u * kChannels);
   EXPECT_EQ(rec.at(begin)->sample_rate, kRate);
@@ -214,7 +215,7 @@ TEST_F(AudioCaptureFake, StallSuspendAndUnplugAreCountedThenCaptureIsCleanAgain)
     const int64_t index_gap = static_cast<int64_t>(next->first_sample_index - prev->first_sample_index) - 441;
     printf("stall: %lld frames lost, index gap %lld\n", static_cast<long long>(true_gap),
            static_cast<long long>(index_gap));
-    EXPECT_GT(true_gap, 3528);              // at least a buffer
+    EXPECT_GT(true_gap, 3528);                       // at least a buffer
     EXPECT_LE(std::llabs(index_gap - true_gap), 1);  // estimated from the stamps, to a frame
     expectContiguousAndExact(rec, after, after + 40, m_next);
   }
@@ -272,8 +273,8 @@ TEST(AudioCaptureErrors, ClearErrorsInDiagnosticsAndNoCrash) {
     for (const auto& e : expected) {
       for (const auto& s : latest) {
         // diagnostic_updater names a status "<node name without the leading slash>: <task>".
-        if (s.first.rfind(e.first + ":", 0) != 0 ||
-            s.second.level != diagnostic_msgs::DiagnosticStatus::ERROR) continue;
+        if (s.first.rfind(e.first + ":", 0) != 0 || s.second.level != diagnostic_msgs::DiagnosticStatus::ERROR)
+          continue;
         bool all = true;
         for (const auto& part : e.second) all = all && s.second.message.find(part) != std::string::npos;
         if (all) found[e.first] = s.second.message;

@@ -101,8 +101,10 @@ TEST(AlsaCapture, UnsupportedParametersListWhatTheCardDoes) {
   CaptureConfig c = config();
   c.rate = 48000;
   EXPECT_EQ(AlsaCapture(c).open(&why), AlsaCapture::OpenStatus::kUnsupported);
-  EXPECT_NE(why.find("cannot capture a rate of 48000 Hz: it supports rates 44100-44100 Hz, 2-2 channels, formats S16_LE"),
-            std::string::npos) << why;
+  EXPECT_NE(
+      why.find("cannot capture a rate of 48000 Hz: it supports rates 44100-44100 Hz, 2-2 channels, formats S16_LE"),
+      std::string::npos)
+      << why;
   c = config();
   c.format = SampleFormat::kFloatLE;
   EXPECT_EQ(AlsaCapture(c).open(&why), AlsaCapture::OpenStatus::kUnsupported);
@@ -125,11 +127,14 @@ TEST(AlsaCapture, ChannelMapReordersAndSelectsDeviceChannels) {
   ASSERT_EQ(capture.outputChannels(), 2u);
   std::vector<float> chunk(441 * 2);
   ChunkInfo info;
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(capture.read(chunk.data(), &info, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(capture.read(chunk.data(), &info, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
   // Published channel 0 is device channel 3: find the device frame from it alone.
   uint64_t m = 0;
   for (; m <= card.device().deviceFrame(); ++m) {
-    if (chunk[0] == patternValue(SampleFormat::kS32LE, m, 3) && chunk[2] == patternValue(SampleFormat::kS32LE, m + 1, 3)) break;
+    if (chunk[0] == patternValue(SampleFormat::kS32LE, m, 3) &&
+        chunk[2] == patternValue(SampleFormat::kS32LE, m + 1, 3))
+      break;
   }
   for (size_t f = 0; f < 441; ++f) {
     ASSERT_EQ(chunk[2 * f], patternValue(SampleFormat::kS32LE, m + f, 3));
@@ -145,7 +150,8 @@ TEST(AlsaCapture, AnOverrunIsCountedAndTheIndexSkipsTheLostFrames) {
   ASSERT_EQ(capture.open(&why), AlsaCapture::OpenStatus::kOk) << why;
   std::vector<float> chunk(441 * 2);
   ChunkInfo before, after;
-  for (int i = 0; i < 5; ++i) ASSERT_EQ(capture.read(chunk.data(), &before, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
+  for (int i = 0; i < 5; ++i)
+    ASSERT_EQ(capture.read(chunk.data(), &before, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
   const uint64_t m_before = locate(chunk, card.device());
   card.device().stall(0.25);  // longer than the 80 ms buffer
   ASSERT_EQ(capture.read(chunk.data(), &after, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk) << why;
@@ -202,7 +208,8 @@ TEST(AlsaCapture, ASuspendIsResumedAndCountedOnce) {
   ChunkInfo info;
   ASSERT_EQ(capture.read(chunk.data(), &info, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
   card.device().suspend(0.25);
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(capture.read(chunk.data(), &info, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(capture.read(chunk.data(), &info, g_no_stop, &why), AlsaCapture::ReadStatus::kChunk);
   EXPECT_EQ(capture.suspends(), 1u);
   EXPECT_EQ(capture.overruns(), 0u);
   EXPECT_GT(info.first_index, 3u * 441 + 0.2 * 44100);  // the suspension's frames are skipped

@@ -15,8 +15,8 @@ TEST(CaptureClock, FramesLostRoundsTheTimeGap) {
   const double rate = 44100.0;
   const int64_t frame_ns = 22676;  // 1/44100 s is 22675.7 ns
   EXPECT_EQ(framesLost(0, 0, rate), 0u);
-  EXPECT_EQ(framesLost(1000, 0, rate), 0u);                  // never negative
-  EXPECT_EQ(framesLost(0, 1000000000, rate), 44100u);        // one second
+  EXPECT_EQ(framesLost(1000, 0, rate), 0u);            // never negative
+  EXPECT_EQ(framesLost(0, 1000000000, rate), 44100u);  // one second
   EXPECT_EQ(framesLost(0, 1000 * frame_ns + frame_ns / 3, rate), 1000u);
   EXPECT_EQ(framesLost(0, 1000 * frame_ns + 2 * frame_ns / 3, rate), 1001u);
 }

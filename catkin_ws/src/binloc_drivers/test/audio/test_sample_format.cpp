@@ -35,8 +35,7 @@ TEST(SampleFormat, S16IsExactAndMapsChannels) {
 }
 
 TEST(SampleFormat, S32RoundsOnceToFloat) {
-  const int32_t in[] = {std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 1 << 30,
-                        123456789};
+  const int32_t in[] = {std::numeric_limits<int32_t>::min(), std::numeric_limits<int32_t>::max(), 1 << 30, 123456789};
   float out[4];
   convertToFloat(SampleFormat::kS32LE, in, 4, 1, {0}, out);
   EXPECT_EQ(out[0], -1.0f);

@@ -111,7 +111,9 @@ class NetworkRig {
     }
     return true;
   }
-  bool bringUp() { return runUntil(2.0, [&] { return allRunning(); }); }
+  bool bringUp() {
+    return runUntil(2.0, [&] { return allRunning(); });
+  }
   bool enable() {
     for (canopen::NeckDriveMaster* m : masters_) m->enable();
     return runUntil(0.5, [&] { return allEnabled(); });

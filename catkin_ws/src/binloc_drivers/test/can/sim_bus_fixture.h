@@ -15,8 +15,7 @@ namespace test {
 
 inline std::string uniqueSocketPath(const std::string& tag) {
   static std::atomic<int> counter{0};
-  return "/tmp/binloc_can_test_" + std::to_string(::getpid()) + "_" + tag + "_" +
-         std::to_string(counter++) + ".sock";
+  return "/tmp/binloc_can_test_" + std::to_string(::getpid()) + "_" + tag + "_" + std::to_string(counter++) + ".sock";
 }
 
 inline can_frame dataFrame(canid_t id, std::initializer_list<uint8_t> bytes) {

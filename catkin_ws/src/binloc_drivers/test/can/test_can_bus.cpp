@@ -39,7 +39,8 @@ class SimBusTest : public ::testing::Test {
   void settle(uint64_t written) { ASSERT_TRUE(bus_->waitIdle(written, std::chrono::seconds(2))); }
   // The bus counts a client only once its connection is accepted.
   void waitClients(int n) {
-    for (int i = 0; i < 200 && bus_->stats().clients < n; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    for (int i = 0; i < 200 && bus_->stats().clients < n; ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
     ASSERT_EQ(bus_->stats().clients, n);
   }
   std::string path_;
@@ -68,7 +69,9 @@ TEST(CanBusUrl, SocketCanFailsWithAClearMessageWhereItCannotOpen) {
   } catch (const CanBusError& e) {
     const std::string m = e.what();
     EXPECT_EQ(m.rfind("socketcan:can0: ", 0), 0u) << m;
-    const bool no_af_can = m.find("AF_CAN not supported by this kernel: load the can/can-raw modules or use sim:/path") != std::string::npos;
+    const bool no_af_can =
+        m.find("AF_CAN not supported by this kernel: load the can/can-raw modules or use sim:/path") !=
+        std::string::npos;
     const bool no_iface = m.find("no CAN interface can0") != std::string::npos;
     EXPECT_TRUE(no_af_can || no_iface) << m;
   }
@@ -213,7 +216,8 @@ TEST_F(SimBusTest, ABusOffWithoutRestartStaysOffAndNamesTheRestartCommandUntilTh
   EXPECT_FALSE(a->write(dataFrame(0x080, {})));
   EXPECT_NE(a->lastError().find("bus-off for more than 80 ms and the controller has not restarted: restart it on the "
                                 "simulated bus"),
-            std::string::npos) << a->lastError();
+            std::string::npos)
+      << a->lastError();
   std::string reply;
   ASSERT_TRUE(bus_->execute("restart all", &reply)) << reply;
   ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);

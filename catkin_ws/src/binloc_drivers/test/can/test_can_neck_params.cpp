@@ -95,9 +95,13 @@ TEST(CanNeckParams, RefusalsNameTheJointTheParameterAndTheRemedy) {
     std::string expected;
   };
   const Case cases[] = {
-      {[](XmlRpcValue& v) { v["joints"] = list({joint("pan", 1), joint("tilt", 1)}); },
+      {[](XmlRpcValue& v) {
+         v["joints"] = list({joint("pan", 1), joint("tilt", 1)});
+       },
        "joints[1] (tilt): node_id 1 is already joint pan's: give every joint its own node_id"},
-      {[](XmlRpcValue& v) { v["joints"] = list({joint("pan", 1), joint("pan", 2)}); },
+      {[](XmlRpcValue& v) {
+         v["joints"] = list({joint("pan", 1), joint("pan", 2)});
+       },
        "joints[1] (pan): name used twice: give every joint its own name"},
       {[](XmlRpcValue& v) {
          XmlRpcValue j = joint("tilt", 2);

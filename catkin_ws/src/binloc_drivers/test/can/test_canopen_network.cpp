@@ -122,7 +122,8 @@ TEST(CanopenNetwork, ValidationNamesTheParameterAndTheRemedy) {
   CanopenNetworkConfig n;
   n.bus_url = "can0";
   EXPECT_NE(n.validate().find("bus_url: unknown CAN bus URL 'can0': use socketcan:<iface> or sim:<socket path>"),
-            std::string::npos) << n.validate();
+            std::string::npos)
+      << n.validate();
   n = CanopenNetworkConfig();
   n.sync_period_s = 0.5;
   EXPECT_EQ(n.validate().rfind("sync_period must be in [0.001, 0.1] s", 0), 0u) << n.validate();

@@ -17,9 +17,8 @@ TEST(Cia402, DecodesTheStatuswordTable) {
   EXPECT_EQ(decodeStatusword(0x021F), State::kFaultReactionActive);
   EXPECT_EQ(decodeStatusword(0x0218), State::kFault);
   EXPECT_EQ(decodeStatusword(0x0011), State::kUnknown);  // ready to switch on without quick-stop bit
-  for (State s : {State::kNotReadyToSwitchOn, State::kSwitchOnDisabled, State::kReadyToSwitchOn,
-                  State::kSwitchedOn, State::kOperationEnabled, State::kQuickStopActive,
-                  State::kFaultReactionActive, State::kFault}) {
+  for (State s : {State::kNotReadyToSwitchOn, State::kSwitchOnDisabled, State::kReadyToSwitchOn, State::kSwitchedOn,
+                  State::kOperationEnabled, State::kQuickStopActive, State::kFaultReactionActive, State::kFault}) {
     EXPECT_EQ(decodeStatusword(statusBits(s)), s) << stateName(s);
   }
 }
@@ -37,19 +36,19 @@ TEST(Cia402, MasterEnablesInThreeHops) {
 }
 
 TEST(Cia402, DriveTransitions) {
-  EXPECT_EQ(applyControlword(State::kSwitchOnDisabled, kCmdShutdown, false), State::kReadyToSwitchOn);   // 2
-  EXPECT_EQ(applyControlword(State::kReadyToSwitchOn, kCmdSwitchOn, false), State::kSwitchedOn);         // 3
-  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdEnableOperation, false), State::kOperationEnabled); // 4
-  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdDisableOperation, false), State::kSwitchedOn);// 5
-  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdShutdown, false), State::kReadyToSwitchOn);         // 6
-  EXPECT_EQ(applyControlword(State::kReadyToSwitchOn, kCmdQuickStop, false), State::kSwitchOnDisabled);  // 7
-  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdShutdown, false), State::kReadyToSwitchOn);   // 8
-  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdDisableVoltage, false), State::kSwitchOnDisabled); // 9
-  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdDisableVoltage, false), State::kSwitchOnDisabled);  // 10
-  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdQuickStop, false), State::kQuickStopActive);  // 11
-  EXPECT_EQ(applyControlword(State::kQuickStopActive, kCmdDisableVoltage, false), State::kSwitchOnDisabled); // 12
-  EXPECT_EQ(applyControlword(State::kFault, kCwFaultReset, true), State::kSwitchOnDisabled);             // 15
-  EXPECT_EQ(applyControlword(State::kQuickStopActive, kCmdEnableOperation, false), State::kOperationEnabled); // 16
+  EXPECT_EQ(applyControlword(State::kSwitchOnDisabled, kCmdShutdown, false), State::kReadyToSwitchOn);         // 2
+  EXPECT_EQ(applyControlword(State::kReadyToSwitchOn, kCmdSwitchOn, false), State::kSwitchedOn);               // 3
+  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdEnableOperation, false), State::kOperationEnabled);       // 4
+  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdDisableOperation, false), State::kSwitchedOn);      // 5
+  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdShutdown, false), State::kReadyToSwitchOn);               // 6
+  EXPECT_EQ(applyControlword(State::kReadyToSwitchOn, kCmdQuickStop, false), State::kSwitchOnDisabled);        // 7
+  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdShutdown, false), State::kReadyToSwitchOn);         // 8
+  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdDisableVoltage, false), State::kSwitchOnDisabled);  // 9
+  EXPECT_EQ(applyControlword(State::kSwitchedOn, kCmdDisableVoltage, false), State::kSwitchOnDisabled);        // 10
+  EXPECT_EQ(applyControlword(State::kOperationEnabled, kCmdQuickStop, false), State::kQuickStopActive);        // 11
+  EXPECT_EQ(applyControlword(State::kQuickStopActive, kCmdDisableVoltage, false), State::kSwitchOnDisabled);   // 12
+  EXPECT_EQ(applyControlword(State::kFault, kCwFaultReset, true), State::kSwitchOnDisabled);                   // 15
+  EXPECT_EQ(applyControlword(State::kQuickStopActive, kCmdEnableOperation, false), State::kOperationEnabled);  // 16
   // Holding bit 7 high is not an edge: the fault stays.
   EXPECT_EQ(applyControlword(State::kFault, kCwFaultReset, false), State::kFault);
   // Enable operation is not accepted from switch on disabled (no skipping states).

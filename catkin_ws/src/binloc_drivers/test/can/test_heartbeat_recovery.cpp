@@ -73,7 +73,9 @@ TEST(HeartbeatRecovery, TheFormerLimitOfTwoAndAHalfPeriodsTripsAtFivePercentAndE
   r.bus_->setDropRate(0.0);
   RecordProperty("trips", trips);
   EXPECT_GE(trips, 1);
-  ASSERT_TRUE(r.runUntil(5.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); })) << r.master()->status().fault_text;
+  ASSERT_TRUE(r.runUntil(
+      5.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); }))
+      << r.master()->status().fault_text;
   EXPECT_GE(r.master()->status().automatic_recoveries, 1u);
   EXPECT_LE(r.master()->status().automatic_recoveries, static_cast<uint64_t>(trips));
 }
@@ -88,9 +90,12 @@ TEST(HeartbeatRecovery, ARealLossOfOneSecondTripsAndTheReturningHeartbeatReEnabl
   // The soak's operator stand-in still calls recover for a heartbeat that never returns.
   EXPECT_NE(r.master()->status().fault_text.find("heartbeat lost"), std::string::npos);
   EXPECT_NE(r.master()->status().fault_text.find("brought up again if it returns, else call recover"),
-            std::string::npos) << r.master()->status().fault_text;
+            std::string::npos)
+      << r.master()->status().fault_text;
   EXPECT_NE(r.drive()->state(), State::kOperationEnabled);  // its own consumer stopped it meanwhile
-  ASSERT_TRUE(r.runUntil(3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); })) << r.master()->status().fault_text;
+  ASSERT_TRUE(r.runUntil(
+      3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); }))
+      << r.master()->status().fault_text;
   NeckDriveStatus s = r.master()->status();
   EXPECT_EQ(s.automatic_recoveries, 1u);
   EXPECT_TRUE(s.fault_text.empty()) << s.fault_text;
@@ -119,7 +124,9 @@ TEST(HeartbeatRecovery, WithTheAutomaticRecoveryOffTheDriveStaysDisabledUntilRec
   EXPECT_EQ(s.automatic_recoveries, 0u);
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);
   r.master()->recover();
-  ASSERT_TRUE(r.runUntil(3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); })) << r.master()->status().fault_text;
+  ASSERT_TRUE(r.runUntil(
+      3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); }))
+      << r.master()->status().fault_text;
   EXPECT_EQ(r.master()->status().automatic_recoveries, 0u);
 }
 
@@ -142,7 +149,9 @@ TEST(HeartbeatRecovery, ADriveFaultIsNeverResetByTheAutomaticRecovery) {
   EXPECT_TRUE(s.fault);
   EXPECT_EQ(s.automatic_recoveries, 0u);
   r.master()->recover();
-  ASSERT_TRUE(r.runUntil(3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); })) << r.master()->status().fault_text;
+  ASSERT_TRUE(r.runUntil(
+      3.0, [&] { return r.enabled(); }, [&] { r.keepMoving(); }))
+      << r.master()->status().fault_text;
 }
 
 TEST(HeartbeatRecovery, ADisableDuringTheLossIsNotUndoneWhenTheHeartbeatReturns) {

@@ -38,7 +38,8 @@ TEST(MasterLoss, TheDriveLeavesOperationEnabledWithinTheConsumerTimeWhenTheMaste
   const NeckDriveStatus s = r.master()->status();
   EXPECT_TRUE(s.detects_master_loss);
   EXPECT_NE(s.master_loss.find("consumes the master's heartbeat (node 127, 150 ms, 0x1016); reaction quick stop (3)"),
-            std::string::npos) << s.master_loss;
+            std::string::npos)
+      << s.master_loss;
   ASSERT_TRUE(r.enable());
   r.run(0.8, [&] { r.master()->commandVelocity(0.5, r.t_); });
   ASSERT_NEAR(r.drive()->trueVelocity(), 0.5, 0.02);
@@ -62,7 +63,8 @@ TEST(MasterLoss, ADriveWithoutAHeartbeatConsumerRunsAndTheDiagnosticsSayItCannot
   EXPECT_FALSE(s.detects_master_loss);
   EXPECT_NE(s.master_loss.find("drive node 5 cannot detect a dead master: it has neither a heartbeat consumer "
                                "(0x1016) nor node guarding (0x100C)"),
-            std::string::npos) << s.master_loss;
+            std::string::npos)
+      << s.master_loss;
   EXPECT_TRUE(s.fault_text.empty()) << s.fault_text;  // a warning, not a refusal
   ASSERT_TRUE(r.enable());
   r.run(0.8, [&] { r.master()->commandVelocity(0.5, r.t_); });

@@ -122,7 +122,8 @@ TEST(MasterModes, ADriveWithNoneOfTheModesIsRefusedByName) {
   EXPECT_EQ(s.phase, MasterPhase::kConfigFailed);
   EXPECT_NE(s.fault_text.find("offers none of profile velocity (3), cyclic synchronous position (8) or velocity (9): "
                               "0x6502 = 0x00000001"),
-            std::string::npos) << s.fault_text;
+            std::string::npos)
+      << s.fault_text;
 }
 
 TEST(MasterUnits, PositionUnitsThatDisagreeWithCountsPerRevolutionAreRefused) {
@@ -134,7 +135,8 @@ TEST(MasterUnits, PositionUnitsThatDisagreeWithCountsPerRevolutionAreRefused) {
   EXPECT_EQ(s.phase, MasterPhase::kConfigFailed);
   EXPECT_NE(s.fault_text.find("drive node 5 counts 4096 position units per joint revolution (feed constant 0x6092 = "
                               "4096/1) but counts_per_revolution is 409600"),
-            std::string::npos) << s.fault_text;
+            std::string::npos)
+      << s.fault_text;
   EXPECT_EQ(r.drive()->nmtState(), NmtState::kPreOperational);  // never started
 }
 
@@ -148,5 +150,6 @@ TEST(MasterUnits, AGearedDriveWhoseUnitsAgreeStarts) {
   ASSERT_TRUE(r.bringUp()) << r.master()->status().fault_text;
   EXPECT_NE(r.master()->status().units.find("409600 position units per joint revolution (feed constant 0x6092 = "
                                             "409600/1)"),
-            std::string::npos) << r.master()->status().units;
+            std::string::npos)
+      << r.master()->status().units;
 }

@@ -61,10 +61,18 @@ TEST(NeckCommandEdges, NonFiniteCommandsAreNotTakenAndTheWatchdogStopsTheJoint) 
   bool stopped = false;
   r.track(1.5, [&] {
     switch (k++ % 4) {  // clamping any of these would have meant full speed or an end stop
-      case 0: r.master()->commandVelocity(nan, r.t_); break;
-      case 1: r.master()->commandVelocity(inf, r.t_); break;
-      case 2: r.master()->commandPosition(nan, r.t_); break;
-      default: r.master()->commandPosition(-inf, r.t_); break;
+      case 0:
+        r.master()->commandVelocity(nan, r.t_);
+        break;
+      case 1:
+        r.master()->commandVelocity(inf, r.t_);
+        break;
+      case 2:
+        r.master()->commandPosition(nan, r.t_);
+        break;
+      default:
+        r.master()->commandPosition(-inf, r.t_);
+        break;
     }
     if (!stopped && r.master()->status().watchdog_stopped) {
       stopped = true;

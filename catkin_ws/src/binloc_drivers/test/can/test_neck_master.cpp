@@ -50,7 +50,7 @@ TEST(NeckMaster, BringUpSurvivesLostFramesThroughSdoRetries) {
   const NeckDriveStatus s = r.master()->status();
   EXPECT_GT(s.sdo_retries, 0u);
   EXPECT_GE(s.sdo_timeouts, s.sdo_retries);  // every retry follows a time-out
-  EXPECT_EQ(s.sdo_aborts, 0u);              // a lost frame is never mistaken for a refusal
+  EXPECT_EQ(s.sdo_aborts, 0u);               // a lost frame is never mistaken for a refusal
   EXPECT_EQ(r.drive()->objects().get(0x1A01, 2), 0x606C0020);
   EXPECT_EQ(r.drive()->objects().get(0x1401, 1), 0x305);
 }
@@ -71,8 +71,9 @@ TEST(NeckMaster, EnableThenMoveToATargetInPositionMode) {
   EXPECT_EQ(s.mode_display, cia402::kModeCyclicSyncPosition);
   EXPECT_NEAR(r.drive()->trueAngle(), goal, 0.005);
   EXPECT_NEAR(s.position, goal, 0.005);
-  EXPECT_LE(peak_speed, r.master_configs_[0].limits.velocity_max * 1.05);  // the setpoint's limit, plus the loop's overshoot
-  EXPECT_LT(worst_lag, 0.1);  // never near the following-error window
+  EXPECT_LE(peak_speed,
+            r.master_configs_[0].limits.velocity_max * 1.05);  // the setpoint's limit, plus the loop's overshoot
+  EXPECT_LT(worst_lag, 0.1);                                   // never near the following-error window
 }
 
 TEST(NeckMaster, VelocityModeStopsAtTheSoftLimit) {
@@ -139,14 +140,16 @@ TEST(NeckMaster, HeartbeatLossIsDetectedWithinTheTimeOutOfSixAndAHalfPeriodsAndS
   r.run(0.6, keep_moving);
   const double killed = r.t_;
   r.drive()->inject(SimDrive::Fault::kHeartbeatStop, r.t_);
-  ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master()->status().phase == MasterPhase::kHeartbeatLost; }, keep_moving));
+  ASSERT_TRUE(r.runUntil(
+      1.0, [&] { return r.master()->status().phase == MasterPhase::kHeartbeatLost; }, keep_moving));
   // The last heartbeat came up to one period (100 ms) before; checked every SYNC (10 ms).
   EXPECT_LE(r.t_ - killed, 6.5 * 0.1 + 0.01 + 1e-9);
   EXPECT_GE(r.t_ - killed, 5.5 * 0.1);
   EXPECT_NE(r.master()->status().fault_text.find("heartbeat lost"), std::string::npos);
   EXPECT_TRUE(r.master()->status().fault);
   // The quick stop brings the joint to rest although commands keep coming.
-  ASSERT_TRUE(r.runUntil(0.5, [&] { return std::fabs(r.drive()->trueVelocity()) < 0.01; }, keep_moving));
+  ASSERT_TRUE(r.runUntil(
+      0.5, [&] { return std::fabs(r.drive()->trueVelocity()) < 0.01; }, keep_moving));
   r.run(0.2, keep_moving);
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 0.01);
   // recover: a new bring-up (NMT reset restores the producer) and back to operation enabled.
@@ -162,13 +165,15 @@ TEST(NeckMaster, DriveFaultsStopAndRecoverReturnsToOperationEnabled) {
     ASSERT_TRUE(r.enable());
     r.run(0.5, [&] { r.master()->commandVelocity(0.8, r.t_); });
     r.drive()->inject(fault, r.t_);
-    ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master()->status().drive_state == State::kFault; },
-                           [&] { r.master()->commandVelocity(0.8, r.t_); }));
+    ASSERT_TRUE(r.runUntil(
+        1.0, [&] { return r.master()->status().drive_state == State::kFault; },
+        [&] { r.master()->commandVelocity(0.8, r.t_); }));
     r.run(0.6, [&] { r.master()->commandVelocity(0.8, r.t_); });
     NeckDriveStatus s = r.master()->status();
     EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 0.01);
     EXPECT_FALSE(s.enable_requested);
-    const char* code = fault == SimDrive::Fault::kFollowingError ? "0x8611 following error" : "0x2310 continuous over-current";
+    const char* code =
+        fault == SimDrive::Fault::kFollowingError ? "0x8611 following error" : "0x2310 continuous over-current";
     EXPECT_NE(s.fault_text.find(code), std::string::npos) << s.fault_text;
     // enable() alone does not clear a fault.
     r.master()->enable();
@@ -191,8 +196,10 @@ TEST(NeckMaster, RecoversAfterABusOff) {
   // The bus-off lasts 200 ms of wall-clock time on the bus: pace the rig near real time
   // (1 ms of sleep per 10 ms cycle) until the controller restarts.
   auto pace = [] { std::this_thread::sleep_for(std::chrono::milliseconds(1)); };
-  ASSERT_TRUE(r.runUntil(5.0, [&] { return r.master()->status().bus_off; }, pace));
-  ASSERT_TRUE(r.runUntil(60.0, [&] { return !r.master()->status().bus_off; }, pace));
+  ASSERT_TRUE(r.runUntil(
+      5.0, [&] { return r.master()->status().bus_off; }, pace));
+  ASSERT_TRUE(r.runUntil(
+      60.0, [&] { return !r.master()->status().bus_off; }, pace));
   EXPECT_EQ(r.master()->status().bus.bus_off, 1u);
   EXPECT_EQ(r.master()->status().bus.restarts, 1u);
   // The drive stopped on the lost SYNC; the master resets it and enables it again by itself.
@@ -217,7 +224,8 @@ TEST(NeckMaster, ABusOffWithoutRestartIsReportedAsOffUntilTheControllerRestarts)
     r.master()->commandVelocity(0.5, r.t_);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   };
-  ASSERT_TRUE(r.runUntil(5.0, [&] { return r.master()->status().bus_off; }, pace));
+  ASSERT_TRUE(r.runUntil(
+      5.0, [&] { return r.master()->status().bus_off; }, pace));
   r.run(2.0, pace);  // 200 cycles paced at 1 ms: more than 100 ms of real time
   NeckDriveStatus s = r.master()->status();
   EXPECT_TRUE(s.bus_off);
@@ -230,9 +238,12 @@ TEST(NeckMaster, ABusOffWithoutRestartIsReportedAsOffUntilTheControllerRestarts)
   EXPECT_NEAR(r.drive()->trueVelocity(), 0.0, 1e-6);
   std::string reply;
   ASSERT_TRUE(r.bus_->execute("restart master", &reply)) << reply;
-  ASSERT_TRUE(r.runUntil(5.0, [&] { return !r.master()->status().bus_off; }, pace));
+  ASSERT_TRUE(r.runUntil(
+      5.0, [&] { return !r.master()->status().bus_off; }, pace));
   EXPECT_EQ(r.master()->status().note, "bus restarted after bus-off");
-  ASSERT_TRUE(r.runUntil(1.0, [&] { return r.enabled(); }, pace)) << r.master()->status().fault_text;
+  ASSERT_TRUE(r.runUntil(
+      1.0, [&] { return r.enabled(); }, pace))
+      << r.master()->status().fault_text;
 }
 
 TEST(NeckMaster, ADriveThatRebootsIsReconfiguredButLeftDisabled) {
@@ -241,9 +252,9 @@ TEST(NeckMaster, ADriveThatRebootsIsReconfiguredButLeftDisabled) {
   ASSERT_TRUE(r.enable());
   r.run(0.3, [&] { r.master()->commandVelocity(0.5, r.t_); });
   r.addDrive();  // power cycle (emergency stop): a new drive boots on the bus
-  ASSERT_TRUE(r.runUntil(0.5, [&] {
-    return r.master()->status().note.find("rebooted unexpectedly") != std::string::npos;
-  }, [&] { r.master()->commandVelocity(0.5, r.t_); }));
+  ASSERT_TRUE(r.runUntil(
+      0.5, [&] { return r.master()->status().note.find("rebooted unexpectedly") != std::string::npos; },
+      [&] { r.master()->commandVelocity(0.5, r.t_); }));
   ASSERT_TRUE(r.bringUp());
   r.run(0.5, [&] { r.master()->commandVelocity(0.5, r.t_); });
   const NeckDriveStatus s = r.master()->status();

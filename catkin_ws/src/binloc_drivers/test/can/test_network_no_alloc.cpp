@@ -37,32 +37,44 @@ TEST(NetworkNoAlloc, StepAllocatesNothingInVelocityAndPositionModeAndWithFaultsL
   CountingRig r;
   ASSERT_TRUE(r.bringUp());
   ASSERT_TRUE(r.enable());
-  EXPECT_EQ(r.countOver(0.3, 0.5, [&] {
-    r.master(0)->commandVelocity(0.4, r.t_);
-    r.master(1)->commandVelocity(-0.4, r.t_);
-  }), 0) << "velocity mode";
-  EXPECT_EQ(r.countOver(0.3, 0.5, [&] {
-    r.master(0)->commandPosition(0.5, r.t_);
-    r.master(1)->commandPosition(-0.5, r.t_);
-  }), 0) << "position mode";
+  EXPECT_EQ(r.countOver(0.3, 0.5,
+                        [&] {
+                          r.master(0)->commandVelocity(0.4, r.t_);
+                          r.master(1)->commandVelocity(-0.4, r.t_);
+                        }),
+            0)
+      << "velocity mode";
+  EXPECT_EQ(r.countOver(0.3, 0.5,
+                        [&] {
+                          r.master(0)->commandPosition(0.5, r.t_);
+                          r.master(1)->commandPosition(-0.5, r.t_);
+                        }),
+            0)
+      << "position mode";
 
   r.drive(0)->inject(SimDrive::Fault::kFollowingError, r.t_);
   ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master(0)->status().drive_state == cia402::State::kFault; }));
   std::string text;
-  EXPECT_EQ(r.countOver(0.2, 0.5, [&] {
-    r.master(0)->commandVelocity(0.4, r.t_);  // refused while faulted, yet it keeps coming
-    r.master(1)->commandPosition(0.0, r.t_);
-    text = r.master(0)->status().fault_text;
-  }), 0) << "fault latched";
+  EXPECT_EQ(r.countOver(0.2, 0.5,
+                        [&] {
+                          r.master(0)->commandVelocity(0.4, r.t_);  // refused while faulted, yet it keeps coming
+                          r.master(1)->commandPosition(0.0, r.t_);
+                          text = r.master(0)->status().fault_text;
+                        }),
+            0)
+      << "fault latched";
   EXPECT_NE(text.find("0x8611 following error"), std::string::npos) << text;  // the fault was there all along
   EXPECT_TRUE(r.enabled(1));
 
   // The other latched fault, found by the master itself: a lost heartbeat (quick stop).
   r.drive(1)->inject(SimDrive::Fault::kHeartbeatStop, r.t_);
   ASSERT_TRUE(r.runUntil(1.0, [&] { return r.master(1)->status().phase == MasterPhase::kHeartbeatLost; }));
-  EXPECT_EQ(r.countOver(0.2, 0.5, [&] {
-    r.master(1)->commandPosition(0.3, r.t_);
-    text = r.master(1)->status().fault_text;
-  }), 0) << "heartbeat lost";
+  EXPECT_EQ(r.countOver(0.2, 0.5,
+                        [&] {
+                          r.master(1)->commandPosition(0.3, r.t_);
+                          text = r.master(1)->status().fault_text;
+                        }),
+            0)
+      << "heartbeat lost";
   EXPECT_NE(text.find("heartbeat lost"), std::string::npos) << text;
 }

@@ -19,10 +19,11 @@ namespace {
 // A link from client to server and back; `lose` decides which request frames vanish.
 class Link {
  public:
-  Link() : server_(3, od_), client_(3, SdoClient::Options{0.05, 2}, [this](const can_frame& f) {
-             to_server_.push_back(f);
-             return true;
-           }) {
+  Link()
+      : server_(3, od_), client_(3, SdoClient::Options{0.05, 2}, [this](const can_frame& f) {
+          to_server_.push_back(f);
+          return true;
+        }) {
     od_.add(0x1000, 0, 4, Access::kConst, false, 0x00020192);
     od_.add(0x1017, 0, 2, Access::kReadWrite, false, 0);
     od_.add(0x6041, 0, 2, Access::kReadOnly, true, 0x0250);
@@ -108,7 +109,14 @@ TEST(Sdo, SegmentedDownloadExactMultipleOfSeven) {
 }
 
 TEST(Sdo, AbortsAreDecodedAndNotRetried) {
-  struct Case { bool read; uint16_t index; uint8_t sub; std::vector<uint8_t> data; uint32_t code; const char* text; };
+  struct Case {
+    bool read;
+    uint16_t index;
+    uint8_t sub;
+    std::vector<uint8_t> data;
+    uint32_t code;
+    const char* text;
+  };
   const Case cases[] = {
       {true, 0x6099, 0, {}, 0x06020000, "object does not exist"},
       {true, 0x1000, 5, {}, 0x06090011, "sub-index does not exist"},
@@ -142,7 +150,8 @@ TEST(Sdo, TimeoutRetriesABoundedNumberOfTimes) {
   EXPECT_EQ(l.client_.retries(), 2u);
   EXPECT_EQ(l.client_.timeouts(), 3u);
   EXPECT_NEAR(t, 3 * 0.05, 0.005);
-  EXPECT_NE(r.error.find("read 0x1000:00 on node 3: no answer after 3 attempts of 50 ms"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("read 0x1000:00 on node 3: no answer after 3 attempts of 50 ms"), std::string::npos)
+      << r.error;
 }
 
 TEST(Sdo, ALostFrameIsRecoveredByARetry) {

@@ -79,7 +79,8 @@ class DriveBench {
   }
   std::vector<can_frame> take(canid_t id) {
     std::vector<can_frame> out;
-    for (const Rx& r : received_) if (r.frame.can_id == id) out.push_back(r.frame);
+    for (const Rx& r : received_)
+      if (r.frame.can_id == id) out.push_back(r.frame);
     return out;
   }
   struct Rx {
@@ -129,7 +130,8 @@ TEST(SimDrive, HeartbeatEveryPeriodWithTheNmtState) {
   EXPECT_EQ(hb.back().data[0], 0x05);
   // Intervals: exactly the period on this simulated clock.
   std::vector<double> times;
-  for (const auto& r : b.received_) if (r.frame.can_id == 0x700 + kNode) times.push_back(r.t);
+  for (const auto& r : b.received_)
+    if (r.frame.can_id == 0x700 + kNode) times.push_back(r.t);
   for (size_t i = 1; i < times.size(); ++i) EXPECT_NEAR(times[i] - times[i - 1], 0.05, 0.0015);
 }
 
@@ -137,7 +139,7 @@ TEST(SimDrive, PdosOnlyWhenOperationalAndEveryNthSync) {
   DriveBench b;
   b.sync();
   EXPECT_TRUE(b.take(0x180 + kNode).empty());  // pre-operational: no PDOs
-  b.write(0x1800, 2, 2, 1);                     // TPDO1 on every 2nd SYNC
+  b.write(0x1800, 2, 2, 1);                    // TPDO1 on every 2nd SYNC
   b.nmt(NmtCommand::kStart);
   for (int i = 0; i < 6; ++i) b.sync();
   const std::vector<can_frame> t1 = b.take(0x180 + kNode);
@@ -270,7 +272,7 @@ TEST(SimDrive, ConsumerTimeOutAppliesTheAbortConnectionOptionWithinTheConsumerTi
     const std::vector<can_frame> emcy = b.take(0x080 + kNode);
     ASSERT_EQ(emcy.size(), 1u) << "option " << k.option;
     EXPECT_EQ(getLe(emcy[0].data, 2), 0x8130u);  // heartbeat error
-    EXPECT_TRUE(emcy[0].data[2] & 0x10);          // error register: communication
+    EXPECT_TRUE(emcy[0].data[2] & 0x10);         // error register: communication
     b.tick(0.5);
     EXPECT_EQ(b.drive_->state(), k.after) << "option " << k.option;
     EXPECT_NEAR(b.drive_->trueVelocity(), 0.0, 1e-6) << "option " << k.option;

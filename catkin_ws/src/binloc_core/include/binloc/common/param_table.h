@@ -224,7 +224,8 @@ class ParamTable {
     return p;
   }
   template <class T>
-  ParamTable& numeric(const char* name, ParamKind kind, T S::*member, Bounds bounds, const char* unit, const char* doc) {
+  ParamTable& numeric(const char* name, ParamKind kind, T S::*member, Bounds bounds, const char* unit,
+                      const char* doc) {
     Param<S> p = describe(name, kind, bounds, unit, doc);
     p.get = [member](const S& s) { return static_cast<double>(s.*member); };
     p.set = [member](S& s, double v) { s.*member = static_cast<T>(v); };

@@ -30,10 +30,10 @@ class Activity {
  public:
   /// What happened in one step.
   struct Step {
-    std::uint32_t started = 0;        // instance whose start codel ran (0: none)
-    std::uint32_t ended = 0;          // instance whose stop codel ran (0: none)
+    std::uint32_t started = 0;  // instance whose start codel ran (0: none)
+    std::uint32_t ended = 0;    // instance whose stop codel ran (0: none)
     ActivityEnd end = ActivityEnd::none;
-    Exception exception;              // for end == failed
+    Exception exception;  // for end == failed
   };
 
   /// Asks for a new instance (ids > 0); interrupts the running one.

@@ -13,11 +13,11 @@ namespace component {
 
 struct Attributes {
   char strategy[kNameSize] = "info_gradient";  // motion strategy of the control task
-  double no_audio_timeout = 0.5;   // s without audio before e_no_audio
-  double tf_tolerance = 0.25;      // s a head pose may be held beyond the newest tf sample
-  bool phase_lock = true;          // align the filter releases to the audio chunk arrivals
-  double phase_margin = 0.002;     // s between a chunk's arrival and the filter release
-  double late_chunk_grace = 0.004; // s the phase-locked filter waits at most for an overdue chunk
+  double no_audio_timeout = 0.5;               // s without audio before e_no_audio
+  double tf_tolerance = 0.25;                  // s a head pose may be held beyond the newest tf sample
+  bool phase_lock = true;                      // align the filter releases to the audio chunk arrivals
+  double phase_margin = 0.002;                 // s between a chunk's arrival and the filter release
+  double late_chunk_grace = 0.004;             // s the phase-locked filter waits at most for an overdue chunk
 
   /// The numeric attributes: the SetParam service's names and the nodelet's parameters of the
   /// same names (strategy has its own service).

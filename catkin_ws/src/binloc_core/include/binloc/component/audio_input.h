@@ -17,12 +17,12 @@ namespace component {
 /// the driver nodelet shared without a copy, into a slot allocated up front.
 struct AudioChunk {
   static constexpr std::size_t kMaxFrames = 8192;
-  double stamp = 0.0;               // s, capture time of the first sample (the message header)
-  std::int64_t arrival_ns = 0;      // CLOCK_MONOTONIC when the callback received it
+  double stamp = 0.0;           // s, capture time of the first sample (the message header)
+  std::int64_t arrival_ns = 0;  // CLOCK_MONOTONIC when the callback received it
   std::uint64_t first_sample_index = 0;
   std::uint32_t xrun_count = 0;
   std::uint32_t frames = 0;
-  float samples[2 * kMaxFrames];    // interleaved left, right
+  float samples[2 * kMaxFrames];  // interleaved left, right
 };
 
 class AudioAccumulator {
@@ -61,16 +61,16 @@ class AudioAccumulator {
   const std::size_t window_frames_;
   std::vector<float> history_;  // ring of interleaved frames, capacity_frames_ * 2
   std::size_t capacity_frames_;
-  std::uint64_t end_index_ = 0;       // sample index just after the newest frame
-  std::uint64_t start_index_ = 0;     // oldest frame kept (since the stream (re)started)
-  std::uint64_t taken_end_index_ = 0; // end_index_ at the last takeWindow()
+  std::uint64_t end_index_ = 0;        // sample index just after the newest frame
+  std::uint64_t start_index_ = 0;      // oldest frame kept (since the stream (re)started)
+  std::uint64_t taken_end_index_ = 0;  // end_index_ at the last takeWindow()
   bool streaming_ = false;
   std::uint32_t xruns_ = 0;
-  double ref_stamp_ = 0.0;            // stamp of sample index ref_index_
+  double ref_stamp_ = 0.0;  // stamp of sample index ref_index_
   std::uint64_t ref_index_ = 0;
   std::int64_t last_arrival_ns_ = 0;
   std::uint64_t gaps_ = 0;
-  std::uint64_t nonfinite_end_ = 0;   // sample index just after the newest non-finite frame (0: none)
+  std::uint64_t nonfinite_end_ = 0;  // sample index just after the newest non-finite frame (0: none)
   bool last_window_nonfinite_ = false;
   std::uint64_t nonfinite_chunks_ = 0, nonfinite_samples_ = 0;
 };

@@ -165,7 +165,7 @@ class Component : private ActivityCodels {
   rt::SpscRing<Request> requests_;
   mutable std::mutex producers_;  // serialises the service callers (never taken by the tasks)
   std::uint32_t next_instance_ = 1;
-  Attributes accepted_;         // last accepted attributes, guarded by producers_
+  Attributes accepted_;  // last accepted attributes, guarded by producers_
   rt::LatestValue<NeckInput> neck_in_;
   std::mutex neck_writer_;
   std::atomic<std::uint64_t> audio_dropped_{0};

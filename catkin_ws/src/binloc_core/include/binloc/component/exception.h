@@ -9,12 +9,12 @@ namespace component {
 
 enum class ExceptionCode : unsigned char {
   none = 0,
-  e_no_audio,    // no audio chunk arrived for the no-audio timeout (0.5 s by default)
-  e_audio_gap,   // samples were lost: first_sample_index jumped or the xrun count rose
-  e_neck_fault,  // the neck drive reports a fault
-  e_no_tf,       // the head pose (odom -> head) is unknown at the audio timestamps
-  e_bad_param,   // an attribute or goal value was refused by its validate step
-  e_timeout,     // an activity ran out of the time its goal allowed
+  e_no_audio,             // no audio chunk arrived for the no-audio timeout (0.5 s by default)
+  e_audio_gap,            // samples were lost: first_sample_index jumped or the xrun count rose
+  e_neck_fault,           // the neck drive reports a fault
+  e_no_tf,                // the head pose (odom -> head) is unknown at the audio timestamps
+  e_bad_param,            // an attribute or goal value was refused by its validate step
+  e_timeout,              // an activity ran out of the time its goal allowed
   e_nonfinite_posterior,  // the filter produced a non-finite posterior: not published, filter
                           // reset; reported (state port), a running Localize goes on
 };

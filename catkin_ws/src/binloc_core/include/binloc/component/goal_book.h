@@ -66,6 +66,7 @@ class GoalBook {
     goals_.erase(it);
     return true;
   }
+
  private:
   std::map<std::uint32_t, Handle> goals_;
   std::map<std::uint32_t, std::string> reasons_;

@@ -23,9 +23,9 @@ constexpr std::size_t kNameSize = 32;
 
 struct PortHeader {
   std::uint64_t seq = 0;
-  double stamp = 0.0;                // s, on the audio stamps' clock (ROS time)
+  double stamp = 0.0;  // s, on the audio stamps' clock (ROS time)
   std::int64_t audio_arrival_ns = 0;
-  std::int64_t release_ns = 0;       // CLOCK_MONOTONIC release of the task run that wrote it
+  std::int64_t release_ns = 0;  // CLOCK_MONOTONIC release of the task run that wrote it
 };
 
 /// Stage 1 output for one window (binloc_msgs/AzimuthLikelihood).
@@ -36,7 +36,7 @@ struct LikelihoodPort {
   double best_azimuth = 0.0;
   std::size_t peak_count = 0;
   std::array<double, kMaxPeaks> peak_azimuth{}, peak_log_likelihood{};
-  bool valid = false;   // stage 1 analysed the window (false: non-finite samples or digital silence)
+  bool valid = false;  // stage 1 analysed the window (false: non-finite samples or digital silence)
   bool active = false;
   double statistic = 0.0, threshold = 0.0, noise_variance = 0.0;
 };
@@ -91,7 +91,7 @@ struct CommandPort {
   PortHeader header;
   bool moving = false;  // false: the zero command that stops the motion
   double base_vx = 0.0, base_vy = 0.0, base_wz = 0.0;
-  JointArray joints;    // velocity per joint of the head, rad/s (position unused)
+  JointArray joints;  // velocity per joint of the head, rad/s (position unused)
   char strategy[kNameSize] = {0};
 };
 
@@ -109,15 +109,15 @@ struct StatePort {
   std::uint32_t activity_instance = 0;  // goal sequence number of the running instance (0: none)
   Exception last_exception;             // the last exception raised by any service
   std::uint64_t audio_gaps = 0, audio_dropped_chunks = 0, windows = 0, filter_steps = 0;
-  std::uint64_t late_chunk_waits = 0;   // filter runs that waited (bounded) for an overdue chunk
+  std::uint64_t late_chunk_waits = 0;  // filter runs that waited (bounded) for an overdue chunk
   // Bad numbers, each detected, counted and skipped (issue 11):
   std::uint64_t nonfinite_chunks = 0, nonfinite_samples = 0;  // audio chunks holding NaN/Inf samples
-  std::uint64_t nonfinite_windows = 0;  // windows stage 1 refused: they held non-finite samples
-  std::uint64_t silent_windows = 0;     // windows stage 1 refused: digital silence, or nothing in its band
-  std::uint64_t nonfinite_inputs = 0;   // head poses or joint positions that were not finite: ignored
+  std::uint64_t nonfinite_windows = 0;                        // windows stage 1 refused: they held non-finite samples
+  std::uint64_t silent_windows = 0;        // windows stage 1 refused: digital silence, or nothing in its band
+  std::uint64_t nonfinite_inputs = 0;      // head poses or joint positions that were not finite: ignored
   std::uint64_t posterior_rejections = 0;  // non-finite posteriors: not published, filter reset
-  FilterHealth filter;                  // the filter's own numerical faults
-  double audio_age = 0.0;               // s since the newest chunk arrived (-1: none yet)
+  FilterHealth filter;                     // the filter's own numerical faults
+  double audio_age = 0.0;                  // s since the newest chunk arrived (-1: none yet)
   bool head_pose_known = false;
   bool neck_fault = false;
   bool fifo = false, memory_locked = false;

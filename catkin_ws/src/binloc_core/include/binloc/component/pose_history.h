@@ -28,7 +28,9 @@ class PoseHistory {
   std::size_t size() const { return count_; }
 
  private:
-  const StampedPose& get(std::size_t i) const { return samples_[(head_ + samples_.size() - count_ + i) % samples_.size()]; }
+  const StampedPose& get(std::size_t i) const {
+    return samples_[(head_ + samples_.size() - count_ + i) % samples_.size()];
+  }
   std::vector<StampedPose> samples_;
   std::size_t head_ = 0, count_ = 0;  // next write position, number kept
 };

@@ -32,7 +32,7 @@ class PublishTiming {
   void stateRead(const StatePort& state);
 
   struct Latency {
-    std::size_t count = 0;    // samples kept
+    std::size_t count = 0;        // samples kept
     double p50 = 0.0, p99 = 0.0;  // s (NaN without samples)
   };
   Latency posteriorLatency() { return summary(posterior_); }

@@ -20,11 +20,11 @@ namespace binloc {
 
 /// What the last step computed, for logs and diagnostics.
 struct ControlDiagnostics {
-  double predicted_itd_variance = 0.0;        ///< F(0), s^2 (info_gradient)
+  double predicted_itd_variance = 0.0;                 ///< F(0), s^2 (info_gradient)
   Eigen::Vector3d gradient = Eigen::Vector3d::Zero();  ///< dF/du at 0 (info_gradient)
-  HeadVelocity desired;                       ///< the strategy's wish, before shaping
-  HeadVelocity commanded;                     ///< the head velocity the command produces
-  double horizon_cost = 0.0;                  ///< info_horizon: expected 0.5 ln det after N steps
+  HeadVelocity desired;                                ///< the strategy's wish, before shaping
+  HeadVelocity commanded;                              ///< the head velocity the command produces
+  double horizon_cost = 0.0;                           ///< info_horizon: expected 0.5 ln det after N steps
   int horizon_evaluations = 0;
 };
 
@@ -57,7 +57,7 @@ class Controller {
   ItdModel model_;
   UnscentedWeights weights_;
   HorizonPlanner planner_;
-  std::size_t yaw_;        // the yaw joint's index in params_.joints and in the command
+  std::size_t yaw_;            // the yaw joint's index in params_.joints and in the command
   JointArray command_joints_;  // the command's joints, velocities 0
   HeadVelocity previous_;
   ControlDiagnostics diagnostics_;

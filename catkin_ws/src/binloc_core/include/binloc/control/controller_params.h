@@ -22,11 +22,11 @@ enum class BaseKind { Holonomic, Differential };
 BaseKind parseBaseKind(const std::string& name);
 
 struct MotionLimits {
-  double max_linear_speed = 0.3;       ///< m/s, norm of the head's translational velocity
-  double max_linear_accel = 0.5;       ///< m/s^2
-  double max_yaw_rate = 1.0;           ///< rad/s, head (neck + base) yaw rate
-  double max_yaw_accel = 2.0;          ///< rad/s^2, head yaw
-  double max_base_yaw_rate = 0.8;      ///< rad/s
+  double max_linear_speed = 0.3;   ///< m/s, norm of the head's translational velocity
+  double max_linear_accel = 0.5;   ///< m/s^2
+  double max_yaw_rate = 1.0;       ///< rad/s, head (neck + base) yaw rate
+  double max_yaw_accel = 2.0;      ///< rad/s^2, head yaw
+  double max_base_yaw_rate = 0.8;  ///< rad/s
   /// 1/s: the base turns to bring the neck (the yaw joint) back to 0 at this rate, without
   /// changing the head's yaw rate, so that the neck keeps room to move both ways.
   double neck_centering_gain = 0.5;
@@ -37,7 +37,7 @@ struct MotionLimits {
 
 struct ControllerParams {
   std::string strategy = "info_gradient";
-  double period = 0.1;                 ///< s, control period (10 Hz)
+  double period = 0.1;  ///< s, control period (10 Hz)
   BaseKind base = BaseKind::Holonomic;
   MotionLimits limits;
   /// The head's joints with their axes and limits (joints.h). The controller turns the head with
@@ -58,9 +58,9 @@ struct ControllerParams {
   double keep_out_radius = 0.5;
   double keep_out_min_weight = 0.02;
 
-  double rotation_rate = 0.5;          ///< rad/s, strategy `rotation`
-  double circular_speed = 0.2;         ///< m/s, strategy `circular` (tangential)
-  double circular_facing_gain = 1.0;   ///< 1/s: turns the head towards the estimate while circling
+  double rotation_rate = 0.5;         ///< rad/s, strategy `rotation`
+  double circular_speed = 0.2;        ///< m/s, strategy `circular` (tangential)
+  double circular_facing_gain = 1.0;  ///< 1/s: turns the head towards the estimate while circling
 
   // Strategy `info_horizon`: receding-horizon search over piecewise-constant head velocities.
   int horizon_steps = 10;              ///< control periods looked ahead

@@ -7,7 +7,9 @@
 
 #include "binloc/control/controller_params.h"
 
-namespace YAML { class Node; }
+namespace YAML {
+class Node;
+}
 
 namespace binloc {
 

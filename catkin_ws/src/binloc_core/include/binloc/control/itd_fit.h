@@ -13,8 +13,8 @@ namespace binloc {
 /// Interaural phase delay t_R - t_L (s) of an HRIR pair over [lo_hz, hi_hz]: the unwrapped
 /// phase delay of the cross-spectrum on a 10 Hz grid, averaged with the cross-spectrum's
 /// magnitude as weight. It is the ITD stage 1 sees in that band.
-double bandPhaseDelay(const std::vector<float>& left, const std::vector<float>& right, double sample_rate,
-                      double lo_hz, double hi_hz);
+double bandPhaseDelay(const std::vector<float>& left, const std::vector<float>& right, double sample_rate, double lo_hz,
+                      double hi_hz);
 
 struct ItdFit {
   ItdModelParams params;

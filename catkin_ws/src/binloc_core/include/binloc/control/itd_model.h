@@ -45,10 +45,10 @@ auto atan2NoAlloc(const Eigen::AutoDiffScalar<DerA>& a, const Eigen::AutoDiffSca
 }
 
 struct ItdModelParams {
-  double head_radius = 0.0830;      ///< m, effective radius fitted to KEMAR broadband ITDs
-  double speed_of_sound = 343.0;    ///< m/s
-  double frequency_factor = 1.15;   ///< band ITD / high-frequency ITD (KEMAR, 0.5-1.5 kHz)
-  double two_path_length = 0.05;    ///< m; 0 keeps only the shorter path (classic Woodworth)
+  double head_radius = 0.0830;     ///< m, effective radius fitted to KEMAR broadband ITDs
+  double speed_of_sound = 343.0;   ///< m/s
+  double frequency_factor = 1.15;  ///< band ITD / high-frequency ITD (KEMAR, 0.5-1.5 kHz)
+  double two_path_length = 0.05;   ///< m; 0 keeps only the shorter path (classic Woodworth)
 
   /// Empty when valid, otherwise one line naming every bad parameter.
   std::string validate() const;
@@ -74,8 +74,7 @@ class ItdModel {
     // Angle between the source direction and each ear's direction (left ear +y, right ear -y).
     const T alpha_left = atan2NoAlloc(abs(x), y);
     const T alpha_right = kPi - alpha_left;  // = atan2(|x|, -y)
-    return params_.frequency_factor * (earPath(alpha_right, r) - earPath(alpha_left, r)) /
-           params_.speed_of_sound;
+    return params_.frequency_factor * (earPath(alpha_right, r) - earPath(alpha_left, r)) / params_.speed_of_sound;
   }
 
   double itd(const Eigen::Vector2d& s) const { return itd(s.x(), s.y()); }

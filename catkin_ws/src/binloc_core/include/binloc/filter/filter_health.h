@@ -34,8 +34,8 @@ struct FilterHealth {
   std::uint64_t resets = 0;
 
   std::uint64_t total() const {
-    return invalid_likelihood_points + rejected_components + rejected_motions + failed_innovations + failed_downdates + dropped_hypotheses +
-           skipped_updates + resets;
+    return invalid_likelihood_points + rejected_components + rejected_motions + failed_innovations + failed_downdates +
+           dropped_hypotheses + skipped_updates + resets;
   }
 };
 

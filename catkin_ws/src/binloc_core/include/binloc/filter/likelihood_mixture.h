@@ -37,7 +37,7 @@ struct LikelihoodMixture {
 };
 
 struct LikelihoodMixtureParams {
-  int max_components = 4;         ///< at most LikelihoodMixture::kCapacity
+  int max_components = 4;  ///< at most LikelihoodMixture::kCapacity
   /// The log-likelihood is divided by this before fitting. Stage 1 sums over every
   /// time-frequency bin as if they were independent and its HRTF is never exactly the head's,
   /// so its curvature overstates the information; > 1 tempers it.
@@ -47,7 +47,7 @@ struct LikelihoodMixtureParams {
   /// 20 dB SNR, matched by the errors); on a running system HRTF mismatch and pose timing make
   /// it overconfident (the closed-loop rostest then ends Localize 10 cm off with a 2 cm sigma).
   double min_sigma = 0.035;
-  double max_sigma = 0.5;         ///< rad: wider peaks are clamped (a flat peak carries little)
+  double max_sigma = 0.5;           ///< rad: wider peaks are clamped (a flat peak carries little)
   double min_relative_mass = 1e-3;  ///< peaks with less mass than this times the largest are dropped
   /// How much of the front/back contrast of the likelihood the filter believes, in [0, 1].
   /// The interaural cues are front/back symmetric; the contrast between a peak and its mirror

@@ -65,15 +65,15 @@ double bearing(const Eigen::Vector2d& state);
 
 /// Result of one scalar square-root UKF update.
 struct ScalarUpdate {
-  double predicted = 0.0;        ///< z_hat, the predicted measurement (unwrapped near h(mean))
-  double innovation = 0.0;       ///< wrap(z - z_hat)
-  double innovation_var = 0.0;   ///< S = P_zz + R
+  double predicted = 0.0;       ///< z_hat, the predicted measurement (unwrapped near h(mean))
+  double innovation = 0.0;      ///< wrap(z - z_hat)
+  double innovation_var = 0.0;  ///< S = P_zz + R
   /// predicted, innovation and innovation_var are finite and S > 0: the predictive density
   /// N(innovation; 0, S) of the measurement is defined (false: a non-finite z, r_var or
   /// measurement image; nothing else is then meaningful).
   bool innovation_ok = false;
-  bool ok = false;               ///< g was updated; false (g untouched) when innovation_ok is
-                                 ///< false or the covariance downdate failed
+  bool ok = false;  ///< g was updated; false (g untouched) when innovation_ok is
+                    ///< false or the covariance downdate failed
 };
 
 /// Square-root UKF update of g with the scalar angular measurement z ~ N(h(s), r_var).
@@ -82,7 +82,6 @@ struct ScalarUpdate {
 /// values stay within pi of each other the wrapping is the identity.
 /// On success g is the posterior: mean + K nu, and L downdated by the column K sqrt(S); a
 /// posterior that would not be isUsable() counts as a failed downdate.
-ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, MeasurementFunction h, double z,
-                           double r_var);
+ScalarUpdate sqrtUkfUpdate(SqrtGaussian2& g, const UnscentedWeights& w, MeasurementFunction h, double z, double r_var);
 
 }  // namespace binloc

@@ -31,10 +31,10 @@ struct HrtfBins {
 /// The horizontal ring of a measured head: what an HRTF set is made from (a SOFA file's
 /// elevation-0 measurements, or a head a test builds).
 struct HrirRing {
-  double sample_rate = 0.0;      ///< Hz
-  double range = 0.0;            ///< m, distance of the sources from the head centre
-  size_t taps = 0;               ///< HRIR length, samples
-  std::vector<double> azimuths;  ///< rad, ascending in (-pi, pi]
+  double sample_rate = 0.0;                     ///< Hz
+  double range = 0.0;                           ///< m, distance of the sources from the head centre
+  size_t taps = 0;                              ///< HRIR length, samples
+  std::vector<double> azimuths;                 ///< rad, ascending in (-pi, pi]
   std::vector<std::vector<float>> left, right;  ///< per measurement, `taps` each
 };
 
@@ -48,20 +48,19 @@ class HrtfSet {
   /// `grid_step_deg` spacing (must divide 360): between two measurements, linearly in azimuth,
   /// each ear's broadband delay (broadband_delay.h) and its delay-aligned remainder separately,
   /// so the interaural delay is not smeared; for the few neighbour pairs whose delays do not
-  /// align them (shadowed ear, 75-125 deg) the responses themselves are blended instead. `sample_rate` > 0 resamples the HRIRs
-  /// (libmysofa) to that rate first; 0 keeps the file's rate. Throws std::runtime_error naming
-  /// the file and the problem: missing, unreadable, wrong convention (not SimpleFreeFieldHRIR,
-  /// not 2 receivers), no horizontal ring, or ears in an unexpected order.
-  static HrtfSet load(const std::string& path = kDefaultSofaPath, double grid_step_deg = 1.0,
-                      double sample_rate = 0.0);
+  /// align them (shadowed ear, 75-125 deg) the responses themselves are blended instead. `sample_rate` > 0 resamples
+  /// the HRIRs (libmysofa) to that rate first; 0 keeps the file's rate. Throws std::runtime_error naming the file and
+  /// the problem: missing, unreadable, wrong convention (not SimpleFreeFieldHRIR, not 2 receivers), no horizontal ring,
+  /// or ears in an unexpected order.
+  static HrtfSet load(const std::string& path = kDefaultSofaPath, double grid_step_deg = 1.0, double sample_rate = 0.0);
   /// The same from a ring already read; `origin` names it in error messages.
   static HrtfSet fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin);
 
   double sampleRate() const { return sample_rate_; }
-  size_t size() const { return azimuths_.size(); }             ///< grid points
-  size_t taps() const { return taps_; }                        ///< HRIR length, samples
+  size_t size() const { return azimuths_.size(); }                   ///< grid points
+  size_t taps() const { return taps_; }                              ///< HRIR length, samples
   const std::vector<double>& azimuths() const { return azimuths_; }  ///< rad, ascending from -pi
-  double gridStep() const { return grid_step_; }               ///< rad
+  double gridStep() const { return grid_step_; }                     ///< rad
   /// Nearest grid index of an azimuth (any value, wrapped).
   size_t nearestIndex(double azimuth_rad) const;
 
@@ -88,7 +87,7 @@ class HrtfSet {
   /// Interaural time difference of measurement m, seconds (as itd()).
   double measuredItd(size_t m) const { return (measured_delay_[m][1] - measured_delay_[m][0]) / sample_rate_; }
   double measuredRange() const { return measured_range_; }  ///< m, source distance of the ring
-  const std::vector<float>& measuredLeft(size_t m) const { return measured_left_[m]; }   ///< HRIR as loaded
+  const std::vector<float>& measuredLeft(size_t m) const { return measured_left_[m]; }  ///< HRIR as loaded
   const std::vector<float>& measuredRight(size_t m) const { return measured_right_[m]; }
 
  private:

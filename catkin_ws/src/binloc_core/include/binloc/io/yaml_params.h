@@ -23,8 +23,7 @@ YAML::Node loadYamlFile(const std::string& path);
 
 /// Throws std::runtime_error naming `section` and the first key of `node` not in `allowed`
 /// (catches misspelt parameters, which would otherwise be silently ignored). A null node passes.
-void rejectUnknownKeys(const YAML::Node& node, const std::string& section,
-                       std::initializer_list<const char*> allowed);
+void rejectUnknownKeys(const YAML::Node& node, const std::string& section, std::initializer_list<const char*> allowed);
 
 /// If `node` has `key`, converts it to T and stores it in `value`; leaves `value` alone when the
 /// key is absent. Throws std::runtime_error naming the key and the expected type when the
@@ -38,8 +37,7 @@ void readOptional(const YAML::Node& node, const char* key, T& value) {
     value = v.as<T>();
   } catch (const YAML::Exception&) {
     throw std::runtime_error(std::string("parameter '") + key + "': cannot read '" +
-                             (v.IsScalar() ? v.Scalar() : std::string("<non-scalar>")) +
-                             "' as the expected type");
+                             (v.IsScalar() ? v.Scalar() : std::string("<non-scalar>")) + "' as the expected type");
   }
 }
 

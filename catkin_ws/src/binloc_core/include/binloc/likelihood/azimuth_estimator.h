@@ -38,21 +38,21 @@
 namespace binloc {
 
 struct WindowResult {
-  std::vector<double> azimuth;          ///< grid azimuths, rad (the HRTF grid)
-  std::vector<double> log_likelihood;   ///< L(theta) on the grid, shifted so that its max is 0
+  std::vector<double> azimuth;         ///< grid azimuths, rad (the HRTF grid)
+  std::vector<double> log_likelihood;  ///< L(theta) on the grid, shifted so that its max is 0
   /// Argmax of L refined between grid points, rad: for the Hann window on L of the STFT model
   /// corrected to second order in the HRIR length (see AzimuthEstimator::correctedResidual)
   double best_azimuth = 0.0;
-  std::vector<double> peak_azimuth;     ///< local maxima of L (refined), strongest first (= best_azimuth), rad
+  std::vector<double> peak_azimuth;         ///< local maxima of L (refined), strongest first (= best_azimuth), rad
   std::vector<double> peak_log_likelihood;  ///< L at those peaks (<= 0)
-  bool valid = false;      ///< false: non-finite samples, a silent (all-zero) window, or no
-                           ///< energy in the analysis band (a DC offset alone); the
-                           ///< likelihood is then flat, no peaks, inactive, noise kept
-  bool active = false;     ///< statistic > threshold: a source is present
-  double statistic = 0.0;  ///< C(best azimuth) in units of the noise variance per bin, on the
-                           ///< frame grid (before the interaural realignment)
-  double threshold = 0.0;  ///< detection threshold on the statistic (false-alarm rate)
-  double noise_variance = 0.0;  ///< current noise variance per ear, sample units (after update)
+  bool valid = false;                       ///< false: non-finite samples, a silent (all-zero) window, or no
+                                            ///< energy in the analysis band (a DC offset alone); the
+                                            ///< likelihood is then flat, no peaks, inactive, noise kept
+  bool active = false;                      ///< statistic > threshold: a source is present
+  double statistic = 0.0;                   ///< C(best azimuth) in units of the noise variance per bin, on the
+                                            ///< frame grid (before the interaural realignment)
+  double threshold = 0.0;                   ///< detection threshold on the statistic (false-alarm rate)
+  double noise_variance = 0.0;              ///< current noise variance per ear, sample units (after update)
   /// K_eff / K <= 1: the window and the overlap correlate the K (t,f) bins, which carry the
   /// information of K_eff independent ones (Satterthwaite dof of the fixed-direction law).
   /// log_likelihood * information_scale is the magnitude-adjusted (composite-likelihood)
@@ -119,9 +119,9 @@ class AzimuthEstimator {
   // cross term H_R conj(H_L)/|H|^2, laid out as one row per direction so that
   // residual(theta) = W * [S_LL; S_RR; Re S_LR; Im S_LR] is one matrix-vector product.
   Eigen::MatrixXd weights_;
-  Eigen::VectorXd cross_spectra_;  ///< per-window sums over frames, 4 * bins()
-  Eigen::VectorXd residual_;       ///< per direction
-  std::vector<size_t> peak_index_;  ///< scratch for peak search, capacity = grid size
+  Eigen::VectorXd cross_spectra_;                             ///< per-window sums over frames, 4 * bins()
+  Eigen::VectorXd residual_;                                  ///< per direction
+  std::vector<size_t> peak_index_;                            ///< scratch for peak search, capacity = grid size
   std::vector<std::complex<double>> left_bins_, right_bins_;  ///< one frame's band bins per ear
   /// Per ear, the last analyse() pass's band spectra under the window and under its first and
   /// second derivatives (frames x bins each), for the model correction (Hann window only).
@@ -130,11 +130,11 @@ class AzimuthEstimator {
   /// 6 g + {0..5}.
   std::vector<std::complex<double>> model_;
   std::vector<std::complex<double>> blend_;  ///< one direction's 6 blocks, blended (scratch)
-  bool corrected_ = false;  ///< refine the argmax on the second-order model (Hann window)
-  std::vector<double> itd_samples_;               ///< per grid direction
+  bool corrected_ = false;                   ///< refine the argmax on the second-order model (Hann window)
+  std::vector<double> itd_samples_;          ///< per grid direction
   int max_shift_ = 0, alignment_ = 0;
-  size_t margin_ = 0;                             ///< frame grid offset, samples
-  std::vector<std::complex<double>> rotation_;    ///< e^{j w_f d} per band bin f and shift d
+  size_t margin_ = 0;                           ///< frame grid offset, samples
+  std::vector<std::complex<double>> rotation_;  ///< e^{j w_f d} per band bin f and shift d
   size_t rotation_stride_ = 1;
 
   double fixed_shape_ = 0.0, fixed_scale_ = 1.0;

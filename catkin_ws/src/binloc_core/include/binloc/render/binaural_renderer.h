@@ -39,9 +39,9 @@ struct RendererParams {
   uint64_t noise_seed = 1;        ///< seed of the sensor noise (the source has its own)
   double speed_of_sound = 343.0;  ///< m/s
   double reference_distance_m = 1.0;
-  double min_distance_m = 0.1;    ///< gain clamp: 1/r is not followed closer than this
-  double max_distance_m = 30.0;   ///< propagation delay line length
-  size_t block = 32;              ///< direction update period, samples
+  double min_distance_m = 0.1;   ///< gain clamp: 1/r is not followed closer than this
+  double max_distance_m = 30.0;  ///< propagation delay line length
+  size_t block = 32;             ///< direction update period, samples
 };
 
 class BinauralRenderer {

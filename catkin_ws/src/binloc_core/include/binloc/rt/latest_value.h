@@ -22,7 +22,8 @@ class LatestValue {
   /// Writer: publishes back() as the newest value.
   void publish() {
     last_ = back_;
-    const std::uint8_t previous = middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
+    const std::uint8_t previous =
+        middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
     back_ = previous & kIndex;
   }
   /// Writer: the value it published last (the reader may be reading it too; both only read it
@@ -43,10 +44,10 @@ class LatestValue {
  private:
   static constexpr std::uint8_t kIndex = 0x3, kFresh = 0x4;
   T buffers_[3];
-  std::uint8_t back_ = 0;                 // writer-owned
-  std::uint8_t last_ = 2;                 // writer-owned: the buffer published last
-  std::uint8_t front_ = 1;                // reader-owned
-  std::atomic<std::uint8_t> middle_{2};   // shared: index | fresh flag
+  std::uint8_t back_ = 0;                // writer-owned
+  std::uint8_t last_ = 2;                // writer-owned: the buffer published last
+  std::uint8_t front_ = 1;               // reader-owned
+  std::atomic<std::uint8_t> middle_{2};  // shared: index | fresh flag
 };
 
 }  // namespace rt

@@ -10,9 +10,9 @@ namespace binloc {
 namespace rt {
 
 struct RealtimeOptions {
-  int fifo_priority = 80;    // SCHED_FIFO priority of the calling thread; <= 0: leave SCHED_OTHER
-  bool lock_memory = true;   // mlockall(MCL_CURRENT | MCL_FUTURE) for the whole process
-  int cpu = -1;              // pin the calling thread to this CPU; < 0: no pinning
+  int fifo_priority = 80;   // SCHED_FIFO priority of the calling thread; <= 0: leave SCHED_OTHER
+  bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE) for the whole process
+  int cpu = -1;             // pin the calling thread to this CPU; < 0: no pinning
 };
 
 /// What the thread obtained. `warnings` has one sentence per refused request (what, why, what to
@@ -21,7 +21,7 @@ struct RealtimeStatus {
   bool fifo = false;
   int priority = 0;  // the SCHED_FIFO priority obtained (0 under SCHED_OTHER)
   bool memory_locked = false;
-  int cpu = -1;      // the CPU it is pinned to (-1: none)
+  int cpu = -1;  // the CPU it is pinned to (-1: none)
   std::string warnings;
 
   /// What succeeded, e.g. "SCHED_FIFO 80, memory locked, on CPU 1" or "SCHED_OTHER".

@@ -31,16 +31,16 @@ enum class SignalKind { BandNoise, WhiteNoise, Wav };
 struct SignalSpec {
   SignalKind kind = SignalKind::BandNoise;
   double centre_hz = 1000.0, bandwidth_hz = 1000.0;  ///< band noise (the paper's source)
-  std::string wav_path;                               ///< kind = Wav
-  double intermittency_period_s = 0.0;                ///< 0: always on
-  double intermittency_duty = 1.0;                    ///< fraction of the period the source is on
+  std::string wav_path;                              ///< kind = Wav
+  double intermittency_period_s = 0.0;               ///< 0: always on
+  double intermittency_duty = 1.0;                   ///< fraction of the period the source is on
 };
 
 /// The robot's actuators and sensors beyond the controller's own limits.
 struct KinematicsSpec {
-  bool differential = false;          ///< base kind (the controller's `base` follows it)
-  double neck_time_constant_s = 0.05; ///< first-order velocity loop of the neck drive
-  double actuation_noise = 0.02;      ///< relative std of the base's executed velocities
+  bool differential = false;           ///< base kind (the controller's `base` follows it)
+  double neck_time_constant_s = 0.05;  ///< first-order velocity loop of the neck drive
+  double actuation_noise = 0.02;       ///< relative std of the base's executed velocities
   /// Odometry error, as a random walk: std per sqrt(metre) travelled and per sqrt(radian) turned.
   /// The filter's process noise should cover it (filter.odometry_*_variance = std^2).
   double odometry_translation_std = 0.0158;
@@ -48,7 +48,7 @@ struct KinematicsSpec {
 };
 
 struct Scenario {
-  std::string name;                 ///< the file's stem, for reports
+  std::string name;  ///< the file's stem, for reports
   double duration_s = 20.0;
   /// Audio rate of the simulation; the HRIRs are resampled to it. 16 kHz holds the paper's
   /// 0.5-1.5 kHz band with room to spare and renders 2.8 times fewer samples than 44.1 kHz.
@@ -58,8 +58,8 @@ struct Scenario {
   SourceSpec source;
   SignalSpec signal;
   double snr_db = 20.0;
-  Pose2 initial_base;               ///< world
-  double initial_neck = 0.0;        ///< rad, the yaw joint (the other joints start at 0)
+  Pose2 initial_base;         ///< world
+  double initial_neck = 0.0;  ///< rad, the yaw joint (the other joints start at 0)
   KinematicsSpec kinematics;
   LikelihoodParams likelihood;
   FilterParams filter;

@@ -40,10 +40,10 @@ struct StepRecord {
   Eigen::Vector2d estimate_world;  ///< its mean mapped to the world with the true head pose
   double entropy = 0.0;            ///< nats (NaN before initialisation)
   int hypotheses = 0;
-  MotionCommand command;           ///< the command in force after this step
-  double azimuth_error = 0.0;      ///< rad, |estimate - truth|; NaN before initialisation
-  double range_error = 0.0;        ///< m, estimate range - true range; NaN before initialisation
-  bool front_back_correct = false; ///< estimate nearer the true azimuth than its mirror
+  MotionCommand command;            ///< the command in force after this step
+  double azimuth_error = 0.0;       ///< rad, |estimate - truth|; NaN before initialisation
+  double range_error = 0.0;         ///< m, estimate range - true range; NaN before initialisation
+  bool front_back_correct = false;  ///< estimate nearer the true azimuth than its mirror
 };
 
 struct Summary {

@@ -31,15 +31,18 @@ long countAllocations(Body&& body) {
 }  // namespace binloc_test
 
 extern "C" void* malloc(std::size_t n) {
-  if (binloc_test::g_armed.load(std::memory_order_relaxed)) binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  if (binloc_test::g_armed.load(std::memory_order_relaxed))
+    binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
   return __libc_malloc(n);
 }
 extern "C" void* calloc(std::size_t n, std::size_t m) {
-  if (binloc_test::g_armed.load(std::memory_order_relaxed)) binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  if (binloc_test::g_armed.load(std::memory_order_relaxed))
+    binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
   return __libc_calloc(n, m);
 }
 extern "C" void* realloc(void* p, std::size_t n) {
-  if (binloc_test::g_armed.load(std::memory_order_relaxed)) binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
+  if (binloc_test::g_armed.load(std::memory_order_relaxed))
+    binloc_test::g_mallocs.fetch_add(1, std::memory_order_relaxed);
   return __libc_realloc(p, n);
 }
 extern "C" void free(void* p) { __libc_free(p); }

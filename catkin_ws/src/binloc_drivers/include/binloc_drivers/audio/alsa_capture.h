@@ -29,19 +29,19 @@ namespace audio {
 struct CaptureConfig {
   std::string device = "default";
   unsigned rate = 44100;
-  unsigned channels = 2;          // channels opened on the device
+  unsigned channels = 2;  // channels opened on the device
   SampleFormat format = SampleFormat::kS16LE;
-  unsigned chunk_frames = 441;    // the published block
-  unsigned period_frames = 0;     // 0: one chunk
-  unsigned buffer_frames = 0;     // 0: eight periods
+  unsigned chunk_frames = 441;        // the published block
+  unsigned period_frames = 0;         // 0: one chunk
+  unsigned buffer_frames = 0;         // 0: eight periods
   std::vector<unsigned> channel_map;  // published channel i = device channel map[i]; empty: all
-  double device_timeout_s = 1.0;  // no data for this long = device lost
+  double device_timeout_s = 1.0;      // no data for this long = device lost
 };
 
 struct ChunkInfo {
-  uint64_t first_index = 0;       // device frame index of the chunk's first frame
-  int64_t first_sample_ns = 0;    // its capture time, CLOCK_MONOTONIC
-  uint32_t discontinuities = 0;   // overruns + suspends + reopens since the first open
+  uint64_t first_index = 0;      // device frame index of the chunk's first frame
+  int64_t first_sample_ns = 0;   // its capture time, CLOCK_MONOTONIC
+  uint32_t discontinuities = 0;  // overruns + suspends + reopens since the first open
 };
 
 class AlsaCapture {
@@ -90,10 +90,10 @@ class AlsaCapture {
   unsigned period_frames_ = 0, buffer_frames_ = 0;
   // Frame accounting across discontinuities.
   bool started_once_ = false;
-  bool resync_ = false;           // a discontinuity happened: re-estimate the index
+  bool resync_ = false;  // a discontinuity happened: re-estimate the index
   bool in_suspend_ = false;
   uint64_t next_index_ = 0;
-  int64_t next_time_ns_ = 0;      // capture time of next_index_ had nothing been lost
+  int64_t next_time_ns_ = 0;  // capture time of next_index_ had nothing been lost
   uint32_t overruns_ = 0, suspends_ = 0, reopens_ = 0;
   std::string last_fault_;
 };

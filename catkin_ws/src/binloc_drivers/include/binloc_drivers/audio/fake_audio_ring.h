@@ -36,7 +36,7 @@ struct FakeAudioHeader {
   uint32_t rate;
   uint32_t channels;
   uint32_t capacity_frames;
-  int64_t epoch_ns;  // CLOCK_MONOTONIC time of device frame 0
+  int64_t epoch_ns;      // CLOCK_MONOTONIC time of device frame 0
   int32_t producer_pid;  // the process feeding the card (for tools and benchmarks)
   // Device frames [written_frames - capacity_frames, written_frames) hold valid samples.
   std::atomic<uint64_t> written_frames;

@@ -21,8 +21,8 @@ float patternValue(SampleFormat format, uint64_t frame, uint32_t channel);
 
 // Finds the device frame m in [lo, hi] at which `frames` interleaved float frames of
 // `channels` channels equal the pattern (exact comparison); returns false if none does.
-bool findPatternFrame(SampleFormat format, uint32_t channels, const float* samples, size_t frames,
-                      uint64_t lo, uint64_t hi, uint64_t* m);
+bool findPatternFrame(SampleFormat format, uint32_t channels, const float* samples, size_t frames, uint64_t lo,
+                      uint64_t hi, uint64_t* m);
 
 }  // namespace audio
 }  // namespace binloc_drivers

@@ -29,7 +29,7 @@ class CanBusError : public std::runtime_error {
 };
 
 struct CanFilter {
-  canid_t id;    // received when (frame.can_id & mask) == (id & mask), as CAN_RAW_FILTER
+  canid_t id;  // received when (frame.can_id & mask) == (id & mask), as CAN_RAW_FILTER
   canid_t mask;
 };
 
@@ -42,7 +42,7 @@ constexpr can_err_mask_t kDefaultErrorMask =
     CAN_ERR_TX_TIMEOUT | CAN_ERR_CRTL | CAN_ERR_TRX | CAN_ERR_BUSOFF | CAN_ERR_RESTARTED;
 
 struct BusOptions {
-  std::vector<CanFilter> filters;           // empty: receive every data frame
+  std::vector<CanFilter> filters;  // empty: receive every data frame
   can_err_mask_t error_mask = kDefaultErrorMask;
   // After bus-off only the controller's restart (CAN_ERR_RESTARTED: the kernel's restart-ms or
   // `ip link set <iface> type can restart`; the simulated bus after its bus-off time or its
@@ -50,7 +50,7 @@ struct BusOptions {
   // restart comes within this time, lastError() names the command that restarts the
   // controller (0: never say).
   int restart_timeout_ms = 2000;
-  std::string trace_path;                   // candump -L log of every frame; "" = off, "-" = stderr
+  std::string trace_path;  // candump -L log of every frame; "" = off, "-" = stderr
 };
 
 enum class BusState { kActive, kWarning, kPassive, kBusOff, kClosed };
@@ -59,8 +59,7 @@ const char* busStateName(BusState s);
 enum class ReadStatus { kFrame, kErrorFrame, kTimeout, kClosed };
 
 struct BusCounters {
-  uint64_t tx = 0, rx = 0, error_frames = 0, bus_off = 0, restarts = 0, reopens = 0,
-           tx_failed = 0, rx_filtered = 0;
+  uint64_t tx = 0, rx = 0, error_frames = 0, bus_off = 0, restarts = 0, reopens = 0, tx_failed = 0, rx_filtered = 0;
 };
 
 class CanBus {

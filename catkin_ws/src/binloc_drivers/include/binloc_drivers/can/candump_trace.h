@@ -16,8 +16,7 @@ namespace can {
 std::string formatCandumpLine(const can_frame& frame, double timestamp_s, const std::string& iface);
 
 // Parses one candump -L line (for tests and replay tools). false if malformed.
-bool parseCandumpLine(const std::string& line, can_frame* frame, double* timestamp_s,
-                      std::string* iface);
+bool parseCandumpLine(const std::string& line, can_frame* frame, double* timestamp_s, std::string* iface);
 
 class CandumpTrace {
  public:

@@ -13,13 +13,15 @@ namespace binloc_drivers {
 namespace canopen {
 
 // Function codes of the pre-defined connection set (COB-ID = function code + node id).
-constexpr canid_t kCobNmt = 0x000, kCobSync = 0x080, kCobEmcy = 0x080, kCobTpdo1 = 0x180,
-                  kCobRpdo1 = 0x200, kCobTpdo2 = 0x280, kCobRpdo2 = 0x300, kCobSdoTx = 0x580,
-                  kCobSdoRx = 0x600, kCobHeartbeat = 0x700;
+constexpr canid_t kCobNmt = 0x000, kCobSync = 0x080, kCobEmcy = 0x080, kCobTpdo1 = 0x180, kCobRpdo1 = 0x200,
+                  kCobTpdo2 = 0x280, kCobRpdo2 = 0x300, kCobSdoTx = 0x580, kCobSdoRx = 0x600, kCobHeartbeat = 0x700;
 constexpr canid_t kCobFunctionMask = 0x780, kCobNodeMask = 0x07F;
 
 enum class NmtCommand : uint8_t {
-  kStart = 0x01, kStop = 0x02, kEnterPreOperational = 0x80, kResetNode = 0x81,
+  kStart = 0x01,
+  kStop = 0x02,
+  kEnterPreOperational = 0x80,
+  kResetNode = 0x81,
   kResetCommunication = 0x82
 };
 enum class NmtState : uint8_t { kBootUp = 0x00, kStopped = 0x04, kOperational = 0x05, kPreOperational = 0x7F };
@@ -33,7 +35,7 @@ can_frame makeHeartbeat(uint8_t node, NmtState state);
 bool parseHeartbeat(const can_frame& f, uint8_t* node, NmtState* state);
 
 struct Emcy {
-  uint16_t code = 0;          // CiA 301 / 402 error code (0 = error reset)
+  uint16_t code = 0;           // CiA 301 / 402 error code (0 = error reset)
   uint8_t error_register = 0;  // object 0x1001
   uint8_t vendor[5] = {0, 0, 0, 0, 0};
 };
@@ -44,21 +46,18 @@ std::string emcyText(uint16_t code);  // "0x8611 following error"
 // SDO (expedited and segmented); client requests go to 0x600+node, server responses to 0x580+node.
 namespace sdo {
 // Client command specifiers (byte 0, bits 7..5) and server command specifiers.
-constexpr uint8_t kCcsDownloadSegment = 0, kCcsInitiateDownload = 1, kCcsInitiateUpload = 2,
-                  kCcsUploadSegment = 3, kCsAbort = 4;
-constexpr uint8_t kScsUploadSegment = 0, kScsDownloadSegment = 1, kScsInitiateUpload = 2,
-                  kScsInitiateDownload = 3;
+constexpr uint8_t kCcsDownloadSegment = 0, kCcsInitiateDownload = 1, kCcsInitiateUpload = 2, kCcsUploadSegment = 3,
+                  kCsAbort = 4;
+constexpr uint8_t kScsUploadSegment = 0, kScsDownloadSegment = 1, kScsInitiateUpload = 2, kScsInitiateDownload = 3;
 // Longest segmented transfer accepted (either side): a peer that never ends one cannot make
 // the other grow without bound.
 constexpr size_t kMaxSegmentedBytes = 4096;
 constexpr uint32_t kAbortToggle = 0x05030000, kAbortTimeout = 0x05040000, kAbortOutOfMemory = 0x05040005,
                    kAbortCommandSpecifier = 0x05040001, kAbortUnsupportedAccess = 0x06010000,
-                   kAbortWriteOnly = 0x06010001, kAbortReadOnly = 0x06010002,
-                   kAbortNoObject = 0x06020000, kAbortNotMappable = 0x06040041,
-                   kAbortPdoLength = 0x06040042, kAbortTypeLength = 0x06070010,
-                   kAbortTooLong = 0x06070012, kAbortTooShort = 0x06070013,
-                   kAbortNoSubindex = 0x06090011, kAbortValueRange = 0x06090030,
-                   kAbortGeneral = 0x08000000, kAbortDeviceState = 0x08000022;
+                   kAbortWriteOnly = 0x06010001, kAbortReadOnly = 0x06010002, kAbortNoObject = 0x06020000,
+                   kAbortNotMappable = 0x06040041, kAbortPdoLength = 0x06040042, kAbortTypeLength = 0x06070010,
+                   kAbortTooLong = 0x06070012, kAbortTooShort = 0x06070013, kAbortNoSubindex = 0x06090011,
+                   kAbortValueRange = 0x06090030, kAbortGeneral = 0x08000000, kAbortDeviceState = 0x08000022;
 
 inline uint8_t commandSpecifier(const can_frame& f) { return f.data[0] >> 5; }
 inline uint16_t index(const can_frame& f) { return static_cast<uint16_t>(f.data[1] | (f.data[2] << 8)); }

@@ -11,20 +11,26 @@ namespace canopen {
 namespace cia402 {
 
 enum class State {
-  kNotReadyToSwitchOn, kSwitchOnDisabled, kReadyToSwitchOn, kSwitchedOn, kOperationEnabled,
-  kQuickStopActive, kFaultReactionActive, kFault, kUnknown
+  kNotReadyToSwitchOn,
+  kSwitchOnDisabled,
+  kReadyToSwitchOn,
+  kSwitchedOn,
+  kOperationEnabled,
+  kQuickStopActive,
+  kFaultReactionActive,
+  kFault,
+  kUnknown
 };
 const char* stateName(State s);
 
 // Statusword 0x6041 bits.
-constexpr uint16_t kSwReadyToSwitchOn = 1 << 0, kSwSwitchedOn = 1 << 1, kSwOperationEnabled = 1 << 2,
-                   kSwFault = 1 << 3, kSwVoltageEnabled = 1 << 4, kSwQuickStop = 1 << 5,
-                   kSwSwitchOnDisabled = 1 << 6, kSwWarning = 1 << 7, kSwRemote = 1 << 9,
-                   kSwTargetReached = 1 << 10, kSwInternalLimit = 1 << 11,
+constexpr uint16_t kSwReadyToSwitchOn = 1 << 0, kSwSwitchedOn = 1 << 1, kSwOperationEnabled = 1 << 2, kSwFault = 1 << 3,
+                   kSwVoltageEnabled = 1 << 4, kSwQuickStop = 1 << 5, kSwSwitchOnDisabled = 1 << 6, kSwWarning = 1 << 7,
+                   kSwRemote = 1 << 9, kSwTargetReached = 1 << 10, kSwInternalLimit = 1 << 11,
                    kSwOpModeSpecific = 1 << 12, kSwFollowingError = 1 << 13;
 // Controlword 0x6040 bits and commands.
-constexpr uint16_t kCwSwitchOn = 1 << 0, kCwEnableVoltage = 1 << 1, kCwQuickStop = 1 << 2,
-                   kCwEnableOperation = 1 << 3, kCwFaultReset = 1 << 7, kCwHalt = 1 << 8;
+constexpr uint16_t kCwSwitchOn = 1 << 0, kCwEnableVoltage = 1 << 1, kCwQuickStop = 1 << 2, kCwEnableOperation = 1 << 3,
+                   kCwFaultReset = 1 << 7, kCwHalt = 1 << 8;
 constexpr uint16_t kCmdShutdown = 0x0006, kCmdSwitchOn = 0x0007, kCmdEnableOperation = 0x000F,
                    kCmdDisableVoltage = 0x0000, kCmdQuickStop = 0x0002, kCmdDisableOperation = 0x0007;
 

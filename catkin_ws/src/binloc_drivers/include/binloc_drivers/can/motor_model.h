@@ -7,14 +7,14 @@ namespace binloc_drivers {
 namespace canopen {
 
 struct MotorParams {
-  double inertia = 0.01;          // kg m^2, joint side (head + reducer)
-  double viscous = 0.02;          // N m s / rad
-  double max_torque = 1.5;        // N m (saturation of the current loop)
-  double velocity_kp = 2.0;       // N m per rad/s
-  double velocity_ki = 100.0;     // N m per rad
-  double brake_torque = 1.0;      // N m, holding brake, engaged whenever the torque is off
+  double inertia = 0.01;                   // kg m^2, joint side (head + reducer)
+  double viscous = 0.02;                   // N m s / rad
+  double max_torque = 1.5;                 // N m (saturation of the current loop)
+  double velocity_kp = 2.0;                // N m per rad/s
+  double velocity_ki = 100.0;              // N m per rad
+  double brake_torque = 1.0;               // N m, holding brake, engaged whenever the torque is off
   double stop_min = -3.0, stop_max = 3.0;  // rad, mechanical end stops
-  double dt = 0.0005;             // s, integration step
+  double dt = 0.0005;                      // s, integration step
 };
 
 class MotorModel {

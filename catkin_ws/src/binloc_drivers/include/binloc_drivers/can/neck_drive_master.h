@@ -49,26 +49,26 @@ class CanopenNetwork;
 
 // One drive's settings (the bus and the SYNC period are the network's: CanopenNetworkConfig).
 struct NeckDriveConfig {
-  int node_id = 1;                        // 1..127
-  int heartbeat_period_ms = 100;          // written to the drive's 0x1017
+  int node_id = 1;                // 1..127
+  int heartbeat_period_ms = 100;  // written to the drive's 0x1017
   // The master's consumer time-out for the drive's heartbeat = factor x period: 6.5 periods trip
   // only on 6 heartbeats lost in a row, about 5e-4 false trips per hour at 5 % frame loss
   // (src/can/README.md, Heartbeat time-out); the drive stops by its own consumer much sooner.
   double heartbeat_timeout_factor = 6.5;
   SdoClient::Options sdo;
-  double boot_timeout_s = 1.0;            // wait for boot-up after NMT reset communication
-  double retry_period_s = 1.0;            // drive absent / configuration failed: retry this often
+  double boot_timeout_s = 1.0;  // wait for boot-up after NMT reset communication
+  double retry_period_s = 1.0;  // drive absent / configuration failed: retry this often
   double counts_per_revolution = 409600.0;
-  double position_offset = 0.0;           // rad: joint = encoder angle - offset (calibration)
-  bool home_at_start = false;             // homing on the current position:
-  double home_position = 0.0;             //   the joint angle at bring-up is declared this
+  double position_offset = 0.0;  // rad: joint = encoder angle - offset (calibration)
+  bool home_at_start = false;    // homing on the current position:
+  double home_position = 0.0;    //   the joint angle at bring-up is declared this
   JointLimits limits;
-  double drive_limit_margin = 0.05;       // rad: the drive's own 0x607D limits lie this far out
-  double following_error_window = 0.1;    // rad (0x6065)
+  double drive_limit_margin = 0.05;     // rad: the drive's own 0x607D limits lie this far out
+  double following_error_window = 0.1;  // rad (0x6065)
   double command_timeout_s = 0.3;
-  bool start_in_position_mode = false;    // mode until the first command: CSP (true) or PV
-  bool resume_after_comm_outage = true;   // bus-off / reconnection: re-enable (fault-reset once)
-                                          // a drive that was enabled before
+  bool start_in_position_mode = false;      // mode until the first command: CSP (true) or PV
+  bool resume_after_comm_outage = true;     // bus-off / reconnection: re-enable (fault-reset once)
+                                            // a drive that was enabled before
   bool resume_after_heartbeat_loss = true;  // heartbeat back after a loss: a new bring-up, then
                                             // re-enable once a drive that was enabled (no fault reset)
   int max_fault_reset_pulses = 5;
@@ -93,21 +93,21 @@ struct NeckDriveStatus {
   double sample_time = -1.0;                                // `now` of the latest TPDO
   double setpoint_position = 0.0, setpoint_velocity = 0.0;  // last sent
   bool enable_requested = false, watchdog_stopped = true, fault = false, bus_off = false;
-  std::string fault_text;  // one line; empty when no fault
-  std::string last_emcy;   // latest EMCY text, "" if none
-  std::string note;        // latest non-fault event (bus restarted, drive rebooted, ...)
+  std::string fault_text;       // one line; empty when no fault
+  std::string last_emcy;        // latest EMCY text, "" if none
+  std::string note;             // latest non-fault event (bus restarted, drive rebooted, ...)
   double heartbeat_age = -1.0;  // s since the last heartbeat, -1 before the first
   can::BusState bus_state = can::BusState::kClosed;
   can::BusCounters bus;
   std::string bus_error;
-  uint64_t sdo_retries = 0, sdo_timeouts = 0, sdo_aborts = 0, bringup_attempts = 0,
-           emcy_count = 0, sync_count = 0;  // SYNCs this drive took part in
+  uint64_t sdo_retries = 0, sdo_timeouts = 0, sdo_aborts = 0, bringup_attempts = 0, emcy_count = 0,
+           sync_count = 0;            // SYNCs this drive took part in
   uint64_t automatic_recoveries = 0;  // re-enabled by itself after its heartbeat came back
-  uint64_t tpdos_missed = 0;  // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
+  uint64_t tpdos_missed = 0;          // SYNCs while running with no TPDO2 before the next SYNC (lost or late)
   std::string device_name;
-  std::string modes;        // the operation modes chosen from 0x6502 for each kind of command
-  std::string master_loss;  // how the drive detects a dead master (or that it cannot)
-  std::string units;        // the position units read from the drive and checked
+  std::string modes;                // the operation modes chosen from 0x6502 for each kind of command
+  std::string master_loss;          // how the drive detects a dead master (or that it cannot)
+  std::string units;                // the position units read from the drive and checked
   bool detects_master_loss = true;  // false: neither 0x1016 nor node guarding (master_loss says so)
 };
 
@@ -200,7 +200,7 @@ class NeckDriveMaster {
   bool consumer_ok_ = true, reaction_ok_ = true, guarding_ = false;
   double next_guard_ = 0.0;
   int guard_ms_ = 0, guard_factor_ = 0;
-  uint32_t units_[6] = {};       // 0x608F:1-2, 0x6091:1-2, 0x6092:1-2 as read
+  uint32_t units_[6] = {};  // 0x608F:1-2, 0x6091:1-2, 0x6092:1-2 as read
   bool units_read_[6] = {};
   std::string modes_text_, master_loss_text_, units_text_;
   bool awaiting_tpdo_ = false;  // a SYNC went out while running and its TPDO2 has not come yet

@@ -30,8 +30,8 @@ class ObjectDictionary {
   // abort code to refuse it (the value is then left unchanged).
   using WriteHook = std::function<uint32_t(const ObjectEntry& entry, const std::vector<uint8_t>& data)>;
 
-  void add(uint16_t index, uint8_t sub, uint8_t size, Access access, bool mappable,
-           int64_t value, bool is_signed = false);
+  void add(uint16_t index, uint8_t sub, uint8_t size, Access access, bool mappable, int64_t value,
+           bool is_signed = false);
   void addString(uint16_t index, uint8_t sub, Access access, const std::string& value);
   void setWriteHook(WriteHook hook) { hook_ = std::move(hook); }
 

@@ -23,9 +23,9 @@ class SdoClient {
   };
   struct Result {
     bool ok = false;
-    uint32_t abort_code = 0;   // 0 when ok; 0x05040000 after the last time-out
-    std::string error;         // one line: what, on which object, why
-    std::vector<uint8_t> data; // uploaded bytes
+    uint32_t abort_code = 0;    // 0 when ok; 0x05040000 after the last time-out
+    std::string error;          // one line: what, on which object, why
+    std::vector<uint8_t> data;  // uploaded bytes
     int attempts = 0;
   };
   using Sender = std::function<bool(const can_frame&)>;
@@ -43,7 +43,9 @@ class SdoClient {
   bool busy() const { return state_ != State::kIdle && state_ != State::kDone; }
   bool done() const { return state_ == State::kDone; }
   const Result& result() const { return result_; }
-  void clearResult() { if (state_ == State::kDone) state_ = State::kIdle; }
+  void clearResult() {
+    if (state_ == State::kDone) state_ = State::kIdle;
+  }
 
   uint64_t retries() const { return retries_; }
   uint64_t timeouts() const { return timeouts_; }

@@ -75,7 +75,7 @@ class SimCanBus {
  private:
   struct Client {
     int fd;
-    int node_id = -1;  // learned CANopen node id, -1 = none seen or the master
+    int node_id = -1;     // learned CANopen node id, -1 = none seen or the master
     bool master = false;  // sent NMT or SYNC
     bool bus_off = false;
     Clock::time_point bus_off_until{};

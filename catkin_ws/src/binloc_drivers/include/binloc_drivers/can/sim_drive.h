@@ -38,7 +38,7 @@ struct SimDriveConfig {
   double initial_position = 0.0;            // rad, true joint angle at power-on
   double position_gain = 30.0;              // 1/s, CSP position loop
   MotorParams motor;
-  double reconnect_period_s = 0.5;          // bus lost: try again this often
+  double reconnect_period_s = 0.5;  // bus lost: try again this often
   // 0x6502: the operation modes offered (bit m-1 for mode m); 6060 refuses the others.
   uint32_t supported_modes = (1u << (cia402::kModeProfileVelocity - 1)) |
                              (1u << (cia402::kModeCyclicSyncPosition - 1)) |
@@ -63,7 +63,7 @@ class SimDrive {
   int fd() const;  // -1 while not connected
   void inject(Fault fault, double now);
 
-  double trueAngle() const { return motor_.position(); }      // rad, exact (for the world)
+  double trueAngle() const { return motor_.position(); }     // rad, exact (for the world)
   double trueVelocity() const { return motor_.velocity(); }  // rad/s
   int nodeId() const { return config_.node_id; }
   cia402::State state() const { return state_; }
@@ -104,17 +104,17 @@ class SimDrive {
   bool heartbeat_dead_ = false, torque_cut_ = false, last_fault_reset_bit_ = false;
   bool pending_rpdo_[2] = {false, false};
   uint8_t rpdo_data_[2][8] = {};
-  double ramp_velocity_ = 0.0;         // rad/s, profile ramp output (pv) / stop ramps
-  double last_target_ = 0.0;           // rad, previous CSP target (for feed-forward)
-  double csp_feedforward_ = 0.0;       // rad/s
+  double ramp_velocity_ = 0.0;    // rad/s, profile ramp output (pv) / stop ramps
+  double last_target_ = 0.0;      // rad, previous CSP target (for feed-forward)
+  double csp_feedforward_ = 0.0;  // rad/s
   double following_error_since_ = -1.0;
-  bool disabling_ = false;             // disable operation: ramping down before transition 5
-  bool internal_limit_ = false;        // statusword bit 11: end stop or software limit
+  bool disabling_ = false;       // disable operation: ramping down before transition 5
+  bool internal_limit_ = false;  // statusword bit 11: end stop or software limit
   bool ever_connected_ = false;
   unsigned sync_count_ = 0;
-  static constexpr int kConsumers = 2;  // 0x1016:1-2
+  static constexpr int kConsumers = 2;               // 0x1016:1-2
   double consumer_seen_[kConsumers] = {-1.0, -1.0};  // last heartbeat of each entry's node; -1: not armed
-  double last_guard_ = -1.0;  // last guard request; -1: life guarding not armed
+  double last_guard_ = -1.0;                         // last guard request; -1: life guarding not armed
   bool guard_toggle_ = false;
 };
 

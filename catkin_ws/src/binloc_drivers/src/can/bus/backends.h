@@ -6,10 +6,8 @@
 namespace binloc_drivers {
 namespace can {
 
-std::unique_ptr<CanBus> makeSocketCanBus(const std::string& url, const std::string& iface,
-                                         const BusOptions& options);
-std::unique_ptr<CanBus> makeSimBus(const std::string& url, const std::string& path,
-                                   const BusOptions& options);
+std::unique_ptr<CanBus> makeSocketCanBus(const std::string& url, const std::string& iface, const BusOptions& options);
+std::unique_ptr<CanBus> makeSimBus(const std::string& url, const std::string& path, const BusOptions& options);
 
 }  // namespace can
 }  // namespace binloc_drivers

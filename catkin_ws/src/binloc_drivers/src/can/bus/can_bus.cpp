@@ -18,11 +18,16 @@ namespace can {
 
 const char* busStateName(BusState s) {
   switch (s) {
-    case BusState::kActive: return "error-active";
-    case BusState::kWarning: return "error-warning";
-    case BusState::kPassive: return "error-passive";
-    case BusState::kBusOff: return "bus-off";
-    case BusState::kClosed: return "closed";
+    case BusState::kActive:
+      return "error-active";
+    case BusState::kWarning:
+      return "error-warning";
+    case BusState::kPassive:
+      return "error-passive";
+    case BusState::kBusOff:
+      return "bus-off";
+    case BusState::kClosed:
+      return "closed";
   }
   return "?";
 }
@@ -49,9 +54,8 @@ bool isValidBusUrl(const std::string& url, std::string* why) {
 std::unique_ptr<CanBus> CanBus::open(const std::string& url, const BusOptions& options) {
   std::string why;
   if (!isValidBusUrl(url, &why)) throw CanBusError(why);
-  std::unique_ptr<CanBus> bus = url.rfind("socketcan:", 0) == 0
-                                    ? makeSocketCanBus(url, url.substr(10), options)
-                                    : makeSimBus(url, url.substr(4), options);
+  std::unique_ptr<CanBus> bus = url.rfind("socketcan:", 0) == 0 ? makeSocketCanBus(url, url.substr(10), options)
+                                                                : makeSimBus(url, url.substr(4), options);
   bus->init();
   return bus;
 }
@@ -180,8 +184,7 @@ ReadStatus CanBus::read(can_frame& frame, int timeout_ms) {
     if (rc == 0) return ReadStatus::kTimeout;
     const ssize_t n = ::recv(fd_, &frame, sizeof(frame), MSG_DONTWAIT);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
-      closeSocket(n == 0 ? "connection closed by the bus"
-                         : std::string("read failed: ") + std::strerror(errno));
+      closeSocket(n == 0 ? "connection closed by the bus" : std::string("read failed: ") + std::strerror(errno));
       return ReadStatus::kClosed;
     }
     if (n < 0) continue;

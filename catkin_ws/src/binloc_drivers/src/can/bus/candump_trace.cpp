@@ -14,8 +14,7 @@ std::string formatCandumpLine(const can_frame& frame, double timestamp_s, const 
   char buf[96];
   const auto sec = static_cast<long long>(timestamp_s);
   const auto usec = static_cast<long long>((timestamp_s - static_cast<double>(sec)) * 1e6 + 0.5);
-  int n = std::snprintf(buf, sizeof(buf), "(%010lld.%06lld) %s ", sec, usec > 999999 ? 999999 : usec,
-                        iface.c_str());
+  int n = std::snprintf(buf, sizeof(buf), "(%010lld.%06lld) %s ", sec, usec > 999999 ? 999999 : usec, iface.c_str());
   std::string out(buf, static_cast<size_t>(n));
   if (frame.can_id & CAN_ERR_FLAG) {
     n = std::snprintf(buf, sizeof(buf), "%08X#", frame.can_id & (CAN_ERR_MASK | CAN_ERR_FLAG));
@@ -34,8 +33,7 @@ std::string formatCandumpLine(const can_frame& frame, double timestamp_s, const 
   return out;
 }
 
-bool parseCandumpLine(const std::string& line, can_frame* frame, double* timestamp_s,
-                      std::string* iface) {
+bool parseCandumpLine(const std::string& line, can_frame* frame, double* timestamp_s, std::string* iface) {
   std::istringstream in(line);
   std::string ts, name, body;
   if (!(in >> ts >> name >> body)) return false;
@@ -59,7 +57,8 @@ bool parseCandumpLine(const std::string& line, can_frame* frame, double* timesta
     f.can_id |= CAN_RTR_FLAG;
   } else {
     std::string hex;
-    for (char c : data) if (c != '.') hex += c;
+    for (char c : data)
+      if (c != '.') hex += c;
     if (hex.size() % 2 != 0 || hex.size() > 2 * CAN_MAX_DLEN) return false;
     for (size_t i = 0; i < hex.size(); i += 2) {
       const unsigned long b = std::strtoul(hex.substr(i, 2).c_str(), &end, 16);
@@ -75,8 +74,7 @@ bool parseCandumpLine(const std::string& line, can_frame* frame, double* timesta
 }
 
 CandumpTrace::CandumpTrace(const std::string& path, std::string iface)
-    : file_(path == "-" ? stderr : std::fopen(path.c_str(), "a")), owned_(path != "-"),
-      iface_(std::move(iface)) {
+    : file_(path == "-" ? stderr : std::fopen(path.c_str(), "a")), owned_(path != "-"), iface_(std::move(iface)) {
   if (!file_) {
     throw std::runtime_error("cannot open CAN trace file " + path + ": " + std::strerror(errno));
   }
@@ -90,8 +88,8 @@ CandumpTrace::~CandumpTrace() {
 void CandumpTrace::log(const can_frame& frame) {
   timeval tv{};
   ::gettimeofday(&tv, nullptr);
-  const std::string line = formatCandumpLine(
-      frame, static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec), iface_);
+  const std::string line =
+      formatCandumpLine(frame, static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec), iface_);
   std::fprintf(file_, "%s\n", line.c_str());
 }
 

@@ -27,14 +27,15 @@ class SimBus : public CanBus {
     if (::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof(addr)) != 0) {
       const int err = errno;
       ::close(fd);
-      throw CanBusError("cannot connect to the simulated CAN bus at " + path_ + ": " +
-                        std::strerror(err) + " (start it: binloc_can_bus --socket " + path_ + ")");
+      throw CanBusError("cannot connect to the simulated CAN bus at " + path_ + ": " + std::strerror(err) +
+                        " (start it: binloc_can_bus --socket " + path_ + ")");
     }
     return fd;
   }
   bool filtersInKernel() const override { return false; }
   std::string restartCommand() const override {
-    return "restart it on the simulated bus at " + path_ + ": `restart master` (binloc_can_bus's stdin, or "
+    return "restart it on the simulated bus at " + path_ +
+           ": `restart master` (binloc_can_bus's stdin, or "
            "SimCanBusNodelet's ~command and ~inject)";
   }
 
@@ -44,8 +45,7 @@ class SimBus : public CanBus {
 
 }  // namespace
 
-std::unique_ptr<CanBus> makeSimBus(const std::string& url, const std::string& path,
-                                   const BusOptions& options) {
+std::unique_ptr<CanBus> makeSimBus(const std::string& url, const std::string& path, const BusOptions& options) {
   return std::unique_ptr<CanBus>(new SimBus(url, path, options));
 }
 

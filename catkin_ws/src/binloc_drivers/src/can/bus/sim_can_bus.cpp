@@ -32,7 +32,13 @@ int transmitterNodeId(const can_frame& f) {
   const canid_t fc = f.can_id & 0x780, node = f.can_id & 0x7F;
   if (node == 0) return -1;
   switch (fc) {
-    case 0x080: case 0x180: case 0x280: case 0x380: case 0x480: case 0x580: case 0x700:
+    case 0x080:
+    case 0x180:
+    case 0x280:
+    case 0x380:
+    case 0x480:
+    case 0x580:
+    case 0x700:
       return static_cast<int>(node);
     default:
       return -1;
@@ -109,7 +115,8 @@ void SimCanBus::runOnBusThread(const std::function<void()>& task) {
     });
   }
   const uint64_t one = 1;
-  if (::write(wake_fd_, &one, sizeof(one)) < 0) { /* counter saturated: the loop is awake anyway */ }
+  if (::write(wake_fd_, &one, sizeof(one)) < 0) { /* counter saturated: the loop is awake anyway */
+  }
   finished.wait();
 }
 
@@ -124,7 +131,8 @@ void SimCanBus::loop() {
     int timeout_ms = -1;
     Clock::time_point next = Clock::time_point::max();
     if (!delayed_.empty()) next = delayed_.front().due;
-    for (const Client& c : clients_) if (c.bus_off) next = std::min(next, c.bus_off_until);
+    for (const Client& c : clients_)
+      if (c.bus_off) next = std::min(next, c.bus_off_until);
     if (next != Clock::time_point::max()) {
       const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()).count();
       timeout_ms = static_cast<int>(std::max<int64_t>(0, ms + 1));
@@ -133,7 +141,8 @@ void SimCanBus::loop() {
 
     if (fds[1].revents & POLLIN) {
       uint64_t n;
-      if (::read(wake_fd_, &n, sizeof(n)) < 0) { /* spurious wake-up */ }
+      if (::read(wake_fd_, &n, sizeof(n)) < 0) { /* spurious wake-up */
+      }
       std::vector<std::function<void()>> tasks;
       {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -146,11 +155,14 @@ void SimCanBus::loop() {
     std::vector<int> hung;
     for (size_t i = 0; i < polled && i < clients_.size(); ++i) {
       if (clients_[i].fd != fds[i + 2].fd) continue;  // removed by a task this round
-      if (fds[i + 2].revents & POLLIN) receiveFrom(clients_[i]);
-      else if (fds[i + 2].revents & (POLLHUP | POLLERR)) hung.push_back(clients_[i].fd);
+      if (fds[i + 2].revents & POLLIN)
+        receiveFrom(clients_[i]);
+      else if (fds[i + 2].revents & (POLLHUP | POLLERR))
+        hung.push_back(clients_[i].fd);
     }
     for (int fd : hung) {
-      for (size_t i = 0; i < clients_.size(); ++i) if (clients_[i].fd == fd) closeClient(i);
+      for (size_t i = 0; i < clients_.size(); ++i)
+        if (clients_[i].fd == fd) closeClient(i);
     }
     if (fds[0].revents & POLLIN) acceptClients();
     serviceTimers(Clock::now());
@@ -179,7 +191,8 @@ void SimCanBus::receiveFrom(Client& c) {
     can_frame f;
     const ssize_t n = ::recv(from, &f, sizeof(f), MSG_DONTWAIT);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK)) {
-      for (size_t i = 0; i < clients_.size(); ++i) if (clients_[i].fd == from) closeClient(i);
+      for (size_t i = 0; i < clients_.size(); ++i)
+        if (clients_[i].fd == from) closeClient(i);
       return;
     }
     if (n < 0) return;
@@ -194,11 +207,12 @@ void SimCanBus::receiveFrom(Client& c) {
 
 void SimCanBus::handleFrame(int from, const can_frame& f) {
   Client* sender = nullptr;
-  for (Client& x : clients_) if (x.fd == from) sender = &x;
+  for (Client& x : clients_)
+    if (x.fd == from) sender = &x;
   if (!sender) return;
   // The node that sends NMT commands or SYNC is the master, whatever its own heartbeat's id.
-  const bool from_master = !(f.can_id & (CAN_EFF_FLAG | CAN_ERR_FLAG | CAN_RTR_FLAG)) &&
-                           (f.can_id == 0x000 || f.can_id == 0x080);
+  const bool from_master =
+      !(f.can_id & (CAN_EFF_FLAG | CAN_ERR_FLAG | CAN_RTR_FLAG)) && (f.can_id == 0x000 || f.can_id == 0x080);
   if (from_master) sender->master = true;
   const int id = transmitterNodeId(f);
   if (id > 0 && !sender->master) sender->node_id = id;
@@ -296,7 +310,9 @@ void SimCanBus::setDelay(std::chrono::milliseconds d) {
 }
 
 int SimCanBus::injectErrorFrame(const std::string& target, const can_frame& error) {
-  return forTargets(target, [&](Client& c) { if (!c.bus_off) sendTo(c, error); });
+  return forTargets(target, [&](Client& c) {
+    if (!c.bus_off) sendTo(c, error);
+  });
 }
 
 int SimCanBus::busOff(const std::string& target, std::chrono::milliseconds duration) {
@@ -342,9 +358,7 @@ SimCanBus::Stats SimCanBus::stats() const {
 
 bool SimCanBus::waitIdle(uint64_t frames, std::chrono::milliseconds timeout) const {
   std::unique_lock<std::mutex> lock(mutex_);
-  return idle_cv_.wait_for(lock, timeout, [&] {
-    return stats_.received >= frames && delayed_count_ == 0;
-  });
+  return idle_cv_.wait_for(lock, timeout, [&] { return stats_.received >= frames && delayed_count_ == 0; });
 }
 
 bool SimCanBus::execute(const std::string& command, std::string* reply) {
@@ -396,8 +410,8 @@ bool SimCanBus::execute(const std::string& command, std::string* reply) {
   } else if (verb == "status") {
     const Stats s = stats();
     std::ostringstream o;
-    o << "clients " << s.clients << " received " << s.received << " delivered " << s.delivered
-      << " dropped " << s.dropped << " cut_by_bus_off " << s.cut_by_bus_off << " overruns " << s.overruns;
+    o << "clients " << s.clients << " received " << s.received << " delivered " << s.delivered << " dropped "
+      << s.dropped << " cut_by_bus_off " << s.cut_by_bus_off << " overruns " << s.overruns;
     *reply = o.str();
   } else {
     return fail("unknown command '" + verb + "': drop delay clear error busoff restart disconnect status");

@@ -25,7 +25,8 @@ class SocketCanBus : public CanBus {
     const int fd = ::socket(PF_CAN, SOCK_RAW | SOCK_CLOEXEC, CAN_RAW);
     if (fd < 0) {
       if (errno == EAFNOSUPPORT) {
-        throw CanBusError(url() + ": AF_CAN not supported by this kernel: load the can/can-raw "
+        throw CanBusError(url() +
+                          ": AF_CAN not supported by this kernel: load the can/can-raw "
                           "modules or use sim:/path");
       }
       throw CanBusError(url() + ": socket(PF_CAN) failed: " + std::strerror(errno));
@@ -67,8 +68,7 @@ class SocketCanBus : public CanBus {
 
 }  // namespace
 
-std::unique_ptr<CanBus> makeSocketCanBus(const std::string& url, const std::string& iface,
-                                         const BusOptions& options) {
+std::unique_ptr<CanBus> makeSocketCanBus(const std::string& url, const std::string& iface, const BusOptions& options) {
   return std::unique_ptr<CanBus>(new SocketCanBus(url, iface, options));
 }
 

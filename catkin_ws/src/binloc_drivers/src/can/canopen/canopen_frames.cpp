@@ -27,10 +27,14 @@ std::string hex32(uint32_t v) {
 
 const char* nmtStateName(NmtState s) {
   switch (s) {
-    case NmtState::kBootUp: return "boot-up";
-    case NmtState::kStopped: return "stopped";
-    case NmtState::kOperational: return "operational";
-    case NmtState::kPreOperational: return "pre-operational";
+    case NmtState::kBootUp:
+      return "boot-up";
+    case NmtState::kStopped:
+      return "stopped";
+    case NmtState::kOperational:
+      return "operational";
+    case NmtState::kPreOperational:
+      return "pre-operational";
   }
   return "unknown";
 }
@@ -84,7 +88,10 @@ bool parseEmcy(const can_frame& f, uint8_t* node, Emcy* e) {
 }
 
 std::string emcyText(uint16_t code) {
-  struct Known { uint16_t code, mask; const char* text; };
+  struct Known {
+    uint16_t code, mask;
+    const char* text;
+  };
   // Most specific first; the mask selects how many leading digits must match.
   static const Known known[] = {
       {0x0000, 0xFF00, "error reset or no error"},
@@ -144,7 +151,10 @@ can_frame abort(canid_t cob, uint16_t idx, uint8_t sub, uint32_t code) {
 uint32_t abortCode(const can_frame& f) { return static_cast<uint32_t>(getLe(f.data + 4, 4)); }
 
 std::string abortText(uint32_t code) {
-  static const struct { uint32_t code; const char* text; } known[] = {
+  static const struct {
+    uint32_t code;
+    const char* text;
+  } known[] = {
       {0x05030000, "toggle bit not alternated"},
       {0x05040000, "SDO protocol timed out"},
       {0x05040001, "client/server command specifier not valid or unknown"},

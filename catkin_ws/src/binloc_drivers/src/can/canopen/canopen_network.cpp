@@ -60,8 +60,8 @@ NeckDriveMaster& CanopenNetwork::addDrive(const NeckDriveConfig& drive) {
     throw std::invalid_argument("node_id " + std::to_string(drive.node_id) +
                                 " is already on this bus: give every drive its own node id");
   }
-  masters_.emplace_back(new NeckDriveMaster(drive, config_.sync_period_s,
-                                                   static_cast<uint8_t>(config_.master_node_id), [this](const can_frame& f) { return send(f); }));
+  masters_.emplace_back(new NeckDriveMaster(drive, config_.sync_period_s, static_cast<uint8_t>(config_.master_node_id),
+                                            [this](const can_frame& f) { return send(f); }));
   by_node_[drive.node_id] = masters_.back().get();
   return *masters_.back();
 }

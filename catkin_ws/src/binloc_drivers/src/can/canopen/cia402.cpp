@@ -6,15 +6,24 @@ namespace cia402 {
 
 const char* stateName(State s) {
   switch (s) {
-    case State::kNotReadyToSwitchOn: return "not ready to switch on";
-    case State::kSwitchOnDisabled: return "switch on disabled";
-    case State::kReadyToSwitchOn: return "ready to switch on";
-    case State::kSwitchedOn: return "switched on";
-    case State::kOperationEnabled: return "operation enabled";
-    case State::kQuickStopActive: return "quick stop active";
-    case State::kFaultReactionActive: return "fault reaction active";
-    case State::kFault: return "fault";
-    case State::kUnknown: return "unknown";
+    case State::kNotReadyToSwitchOn:
+      return "not ready to switch on";
+    case State::kSwitchOnDisabled:
+      return "switch on disabled";
+    case State::kReadyToSwitchOn:
+      return "ready to switch on";
+    case State::kSwitchedOn:
+      return "switched on";
+    case State::kOperationEnabled:
+      return "operation enabled";
+    case State::kQuickStopActive:
+      return "quick stop active";
+    case State::kFaultReactionActive:
+      return "fault reaction active";
+    case State::kFault:
+      return "fault";
+    case State::kUnknown:
+      return "unknown";
   }
   return "unknown";
 }
@@ -35,15 +44,24 @@ State decodeStatusword(uint16_t sw) {
 
 uint16_t statusBits(State s) {
   switch (s) {
-    case State::kNotReadyToSwitchOn: return 0x0000;
-    case State::kSwitchOnDisabled: return 0x0040;
-    case State::kReadyToSwitchOn: return 0x0021;
-    case State::kSwitchedOn: return 0x0023 | kSwVoltageEnabled;
-    case State::kOperationEnabled: return 0x0027 | kSwVoltageEnabled;
-    case State::kQuickStopActive: return 0x0007 | kSwVoltageEnabled;
-    case State::kFaultReactionActive: return 0x000F | kSwVoltageEnabled;
-    case State::kFault: return 0x0008;
-    case State::kUnknown: return 0x0000;
+    case State::kNotReadyToSwitchOn:
+      return 0x0000;
+    case State::kSwitchOnDisabled:
+      return 0x0040;
+    case State::kReadyToSwitchOn:
+      return 0x0021;
+    case State::kSwitchedOn:
+      return 0x0023 | kSwVoltageEnabled;
+    case State::kOperationEnabled:
+      return 0x0027 | kSwVoltageEnabled;
+    case State::kQuickStopActive:
+      return 0x0007 | kSwVoltageEnabled;
+    case State::kFaultReactionActive:
+      return 0x000F | kSwVoltageEnabled;
+    case State::kFault:
+      return 0x0008;
+    case State::kUnknown:
+      return 0x0000;
   }
   return 0;
 }
@@ -62,13 +80,19 @@ uint16_t controlwordToward(State s, Goal goal, bool fault_reset_high) {
     return s == State::kOperationEnabled ? kCmdDisableOperation : kCmdDisableVoltage;
   }
   switch (s) {
-    case State::kSwitchOnDisabled: return kCmdShutdown;
-    case State::kReadyToSwitchOn: return kCmdSwitchOn;
-    case State::kSwitchedOn: return kCmdEnableOperation;
-    case State::kOperationEnabled: return kCmdEnableOperation;
+    case State::kSwitchOnDisabled:
+      return kCmdShutdown;
+    case State::kReadyToSwitchOn:
+      return kCmdSwitchOn;
+    case State::kSwitchedOn:
+      return kCmdEnableOperation;
+    case State::kOperationEnabled:
+      return kCmdEnableOperation;
     // Not every drive implements transition 16 (quick stop -> enabled); go round via disabled.
-    case State::kQuickStopActive: return kCmdDisableVoltage;
-    default: return kCmdDisableVoltage;  // not ready / fault reaction / unknown: wait
+    case State::kQuickStopActive:
+      return kCmdDisableVoltage;
+    default:
+      return kCmdDisableVoltage;  // not ready / fault reaction / unknown: wait
   }
 }
 
@@ -84,22 +108,22 @@ State applyControlword(State s, uint16_t cw, bool fault_reset_edge) {
       return shutdown ? State::kReadyToSwitchOn : s;  // 2
     case State::kReadyToSwitchOn:
       if (disable_voltage || quick_stop) return State::kSwitchOnDisabled;  // 7
-      if (switch_on || enable) return State::kSwitchedOn;                 // 3
+      if (switch_on || enable) return State::kSwitchedOn;                  // 3
       return s;
     case State::kSwitchedOn:
       if (disable_voltage || quick_stop) return State::kSwitchOnDisabled;  // 10
-      if (shutdown) return State::kReadyToSwitchOn;                       // 6
-      if (enable) return State::kOperationEnabled;                        // 4
+      if (shutdown) return State::kReadyToSwitchOn;                        // 6
+      if (enable) return State::kOperationEnabled;                         // 4
       return s;
     case State::kOperationEnabled:
       if (disable_voltage) return State::kSwitchOnDisabled;  // 9
-      if (quick_stop) return State::kQuickStopActive;         // 11
-      if (shutdown) return State::kReadyToSwitchOn;           // 8
-      if (switch_on) return State::kSwitchedOn;               // 5
+      if (quick_stop) return State::kQuickStopActive;        // 11
+      if (shutdown) return State::kReadyToSwitchOn;          // 8
+      if (switch_on) return State::kSwitchedOn;              // 5
       return s;
     case State::kQuickStopActive:
       if (disable_voltage) return State::kSwitchOnDisabled;  // 12
-      if (enable) return State::kOperationEnabled;            // 16
+      if (enable) return State::kOperationEnabled;           // 16
       return s;
     case State::kFault:
       return fault_reset_edge ? State::kSwitchOnDisabled : s;  // 15

@@ -28,7 +28,8 @@ std::string NeckDriveConfig::validate() const {
   }
   if (!positive(sdo.timeout_s)) return "sdo_timeout must be a time > 0 s (50 ms suits 1 Mbit/s)" + got(sdo.timeout_s);
   if (sdo.max_retries < 0) return "sdo_retries must be >= 0, got " + std::to_string(sdo.max_retries);
-  if (!positive(boot_timeout_s)) return "boot_timeout must be a time > 0 s (how long a drive takes to boot)" + got(boot_timeout_s);
+  if (!positive(boot_timeout_s))
+    return "boot_timeout must be a time > 0 s (how long a drive takes to boot)" + got(boot_timeout_s);
   if (!positive(retry_period_s)) return "retry_period must be a time > 0 s" + got(retry_period_s);
   if (!positive(counts_per_revolution)) {
     return "counts_per_revolution must be > 0 (encoder increments per joint revolution)" + got(counts_per_revolution);
@@ -54,11 +55,13 @@ std::string NeckDriveConfig::validate() const {
   }
   if (master_heartbeat_timeout_ms < 1 || master_heartbeat_timeout_ms > 65535) {
     return "master_heartbeat_timeout_ms must be 1..65535 (0x1016: how long the drive waits for the master's "
-           "heartbeat before connection_loss_reaction), got " + std::to_string(master_heartbeat_timeout_ms);
+           "heartbeat before connection_loss_reaction), got " +
+           std::to_string(master_heartbeat_timeout_ms);
   }
   if (connection_loss_reaction < 1 || connection_loss_reaction > 3) {
     return "connection_loss_reaction must be 1 (fault), 2 (disable voltage) or 3 (quick stop) (0x6007: what the drive "
-           "does when the master is gone), got " + std::to_string(connection_loss_reaction);
+           "does when the master is gone), got " +
+           std::to_string(connection_loss_reaction);
   }
   if (max_fault_reset_pulses < 1) {
     return "max_fault_reset_pulses must be >= 1, got " + std::to_string(max_fault_reset_pulses);

@@ -21,18 +21,24 @@ std::string hex(uint32_t v, int digits) {
 
 const char* modeName(int8_t m) {
   switch (m) {
-    case cia402::kModeProfileVelocity: return "profile velocity (3)";
-    case cia402::kModeCyclicSyncPosition: return "cyclic synchronous position (8)";
-    case cia402::kModeCyclicSyncVelocity: return "cyclic synchronous velocity (9)";
+    case cia402::kModeProfileVelocity:
+      return "profile velocity (3)";
+    case cia402::kModeCyclicSyncPosition:
+      return "cyclic synchronous position (8)";
+    case cia402::kModeCyclicSyncVelocity:
+      return "cyclic synchronous velocity (9)";
   }
   return "none";
 }
 
 const char* reactionName(int code) {
   switch (code) {
-    case 1: return "fault (1)";
-    case 2: return "disable voltage (2)";
-    case 3: return "quick stop (3)";
+    case 1:
+      return "fault (1)";
+    case 2:
+      return "disable voltage (2)";
+    case 3:
+      return "quick stop (3)";
   }
   return "no action (0)";
 }
@@ -49,13 +55,20 @@ std::string seconds(double s) {
 
 const char* phaseName(MasterPhase p) {
   switch (p) {
-    case MasterPhase::kBusDown: return "bus down";
-    case MasterPhase::kResetting: return "waiting for boot-up";
-    case MasterPhase::kConfiguring: return "configuring";
-    case MasterPhase::kStarting: return "starting";
-    case MasterPhase::kRunning: return "running";
-    case MasterPhase::kHeartbeatLost: return "heartbeat lost";
-    case MasterPhase::kConfigFailed: return "configuration failed";
+    case MasterPhase::kBusDown:
+      return "bus down";
+    case MasterPhase::kResetting:
+      return "waiting for boot-up";
+    case MasterPhase::kConfiguring:
+      return "configuring";
+    case MasterPhase::kStarting:
+      return "starting";
+    case MasterPhase::kRunning:
+      return "running";
+    case MasterPhase::kHeartbeatLost:
+      return "heartbeat lost";
+    case MasterPhase::kConfigFailed:
+      return "configuration failed";
   }
   return "?";
 }
@@ -283,8 +296,8 @@ void NeckDriveMaster::fail(MasterPhase phase, const std::string& why) {
   phase_ = phase;
   fault_text_ = why;
   // Faults of the bus or of the bring-up end by themselves once the drive is up again.
-  bringup_fault_ = phase == MasterPhase::kBusDown || phase == MasterPhase::kResetting ||
-                   phase == MasterPhase::kConfigFailed;
+  bringup_fault_ =
+      phase == MasterPhase::kBusDown || phase == MasterPhase::kResetting || phase == MasterPhase::kConfigFailed;
 }
 
 // ---- bring-up ------------------------------------------------------------------------------
@@ -350,7 +363,8 @@ void NeckDriveMaster::buildConfiguration() {
     write(n + " invalidate", p.comm, 1, p.cob | kPdoCobInvalid, 4);
     write(n + " clear mapping", p.map, 0, 0, 1);
     for (size_t k = 0; k < p.entries.size(); ++k) {
-      write(n + " map " + hex(p.entries[k].index, 4), p.map, static_cast<uint8_t>(k + 1), encodeMapping(p.entries[k]), 4);
+      write(n + " map " + hex(p.entries[k].index, 4), p.map, static_cast<uint8_t>(k + 1), encodeMapping(p.entries[k]),
+            4);
     }
     write(n + " mapping count", p.map, 0, static_cast<uint32_t>(p.entries.size()), 1);
     write(n + " synchronous", p.comm, 2, 1, 1);
@@ -362,7 +376,8 @@ void NeckDriveMaster::buildConfiguration() {
   write("profile acceleration", 0x6083, 0, acc, 4);
   write("profile deceleration", 0x6084, 0, acc, 4);
   write("quick stop deceleration", 0x6085, 0, 2 * acc, 4);
-  write("following error window", 0x6065, 0, static_cast<uint32_t>(std::lround(config_.following_error_window * cpr)), 4);
+  write("following error window", 0x6065, 0, static_cast<uint32_t>(std::lround(config_.following_error_window * cpr)),
+        4);
   write("software position limit min", 0x607D, 1,
         static_cast<uint32_t>(toCounts(l.position_min - config_.drive_limit_margin)), 4);
   write("software position limit max", 0x607D, 2,
@@ -405,7 +420,8 @@ bool NeckDriveMaster::checkUpload(const ConfigStep& s, uint32_t v, std::string* 
     if (config_.home_at_start) {
       // Homing on the current position: this encoder reading is declared home_position.
       config_.position_offset = counts * kTwoPi / config_.counts_per_revolution - config_.home_position;
-      note_ = "homed: encoder " + std::to_string(counts) + " counts = " + std::to_string(config_.home_position) + " rad";
+      note_ =
+          "homed: encoder " + std::to_string(counts) + " counts = " + std::to_string(config_.home_position) + " rad";
     }
   }
   return true;
@@ -417,7 +433,8 @@ bool NeckDriveMaster::checkUnits(std::string* why) {
   // revolution 0x608F times motor revolutions per shaft revolution 0x6091.
   const auto ratio = [this](int k) {
     return units_read_[k] && units_read_[k + 1] && units_[k + 1] != 0
-               ? static_cast<double>(units_[k]) / static_cast<double>(units_[k + 1]) : -1.0;
+               ? static_cast<double>(units_[k]) / static_cast<double>(units_[k + 1])
+               : -1.0;
   };
   const double resolution = ratio(0), gear = ratio(2), feed = ratio(4);
   double per_rev = -1.0;
@@ -441,7 +458,8 @@ bool NeckDriveMaster::checkUnits(std::string* why) {
     char c[64];
     std::snprintf(c, sizeof(c), "%.6g", config_.counts_per_revolution);
     *why = "drive node " + std::to_string(config_.node_id) + " counts " + units_text_ +
-           " but counts_per_revolution is " + c + ": set counts_per_revolution to the drive's value (or the drive's "
+           " but counts_per_revolution is " + c +
+           ": set counts_per_revolution to the drive's value (or the drive's "
            "factor group to the parameter's); not starting with mismatched position units";
     return false;
   }
@@ -457,9 +475,10 @@ void NeckDriveMaster::onOptionalRefused(const ConfigStep& s) {
     guard_ms_ = config_.heartbeat_period_ms > 0 ? config_.heartbeat_period_ms : 100;
     guard_factor_ = std::max(2, (config_.master_heartbeat_timeout_ms + guard_ms_ - 1) / guard_ms_);
     const auto at = steps_.begin() + static_cast<long>(step_index_) + 1;
-    steps_.insert(at, {ConfigStep{"node guarding guard time", false, 0x100C, 0, static_cast<uint32_t>(guard_ms_), 2, true},
-                       ConfigStep{"node guarding life time factor", false, 0x100D, 0,
-                                  static_cast<uint32_t>(guard_factor_), 1, true}});
+    steps_.insert(
+        at, {ConfigStep{"node guarding guard time", false, 0x100C, 0, static_cast<uint32_t>(guard_ms_), 2, true},
+             ConfigStep{"node guarding life time factor", false, 0x100D, 0, static_cast<uint32_t>(guard_factor_), 1,
+                        true}});
   } else if (s.index == 0x100C || s.index == 0x100D) {
     guarding_ = false;
   } else if (s.index == 0x6007) {
@@ -483,8 +502,8 @@ void NeckDriveMaster::advanceConfiguration(double now) {
         deadline_ = now + config_.retry_period_s;  // then a new NMT reset
         return;
       }
-      fail(MasterPhase::kConfigFailed, "configuring drive node " + std::to_string(config_.node_id) + " failed at '" +
-                                           s.what + "': " + r.error);
+      fail(MasterPhase::kConfigFailed,
+           "configuring drive node " + std::to_string(config_.node_id) + " failed at '" + s.what + "': " + r.error);
       next_try_ = now + config_.retry_period_s;
       return;
     }
@@ -512,9 +531,8 @@ void NeckDriveMaster::advanceConfiguration(double now) {
       master_loss_text_ = "drive consumes the master's heartbeat (node " + std::to_string(master_node_id_) + ", " +
                           std::to_string(config_.master_heartbeat_timeout_ms) + " ms, 0x1016); reaction " + reaction;
     } else if (guarding_) {
-      master_loss_text_ = "drive has no heartbeat consumer (0x1016): node guarding every " +
-                          std::to_string(guard_ms_) + " ms, life time factor " + std::to_string(guard_factor_) +
-                          "; reaction " + reaction;
+      master_loss_text_ = "drive has no heartbeat consumer (0x1016): node guarding every " + std::to_string(guard_ms_) +
+                          " ms, life time factor " + std::to_string(guard_factor_) + "; reaction " + reaction;
     } else {
       master_loss_text_ = "drive node " + std::to_string(config_.node_id) +
                           " cannot detect a dead master: it has neither a heartbeat consumer (0x1016) nor node "
@@ -568,8 +586,8 @@ void NeckDriveMaster::supervise(double now) {
       break;
     case MasterPhase::kStarting:
       if (now >= deadline_) {
-        fail(MasterPhase::kResetting,
-             "drive node " + std::to_string(config_.node_id) + " did not start sending PDOs after NMT start; resetting it");
+        fail(MasterPhase::kResetting, "drive node " + std::to_string(config_.node_id) +
+                                          " did not start sending PDOs after NMT start; resetting it");
         enterResetting(now);
       }
       break;
@@ -581,9 +599,10 @@ void NeckDriveMaster::supervise(double now) {
     const double limit = config_.heartbeat_timeout_factor * config_.heartbeat_period_ms * 1e-3;
     if (last_heartbeat_ >= 0.0 && now - last_heartbeat_ > limit) {
       char b[160];
-      std::snprintf(b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, %s",
-                    config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3,
-                    config_.resume_after_heartbeat_loss ? "brought up again if it returns, else call recover" : "call recover");
+      std::snprintf(
+          b, sizeof(b), "drive node %d heartbeat lost: none for %.0f ms (limit %.0f ms); quick stop, %s",
+          config_.node_id, (now - last_heartbeat_) * 1e3, limit * 1e3,
+          config_.resume_after_heartbeat_loss ? "brought up again if it returns, else call recover" : "call recover");
       fail(MasterPhase::kHeartbeatLost, b);
       enabled_at_heartbeat_loss_ = enable_requested_;
       enabled_before_outage_ = heartbeat_recovery_ = false;
@@ -626,8 +645,8 @@ void NeckDriveMaster::control(double now) {
       if (fault_reset_high_) ++fault_reset_pulses_;
     } else {
       if (fault_reset_requested_) {
-        fault_text_ = "fault reset refused by the drive after " + std::to_string(fault_reset_pulses_) +
-                      " attempts" + (last_emcy_.empty() ? std::string() : ": " + last_emcy_);
+        fault_text_ = "fault reset refused by the drive after " + std::to_string(fault_reset_pulses_) + " attempts" +
+                      (last_emcy_.empty() ? std::string() : ": " + last_emcy_);
       }
       fault_reset_requested_ = false;
       fault_reset_high_ = false;

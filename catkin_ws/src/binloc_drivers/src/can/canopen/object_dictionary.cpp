@@ -4,8 +4,8 @@
 namespace binloc_drivers {
 namespace canopen {
 
-void ObjectDictionary::add(uint16_t index, uint8_t sub, uint8_t size, Access access, bool mappable,
-                           int64_t value, bool is_signed) {
+void ObjectDictionary::add(uint16_t index, uint8_t sub, uint8_t size, Access access, bool mappable, int64_t value,
+                           bool is_signed) {
   ObjectEntry e;
   e.index = index;
   e.sub = sub;

@@ -15,8 +15,7 @@ SdoClient::SdoClient(uint8_t node, Options options, Sender send)
 
 std::string SdoClient::what() const {
   char b[64];
-  std::snprintf(b, sizeof(b), "%s 0x%04X:%02X on node %u", is_upload_ ? "read" : "write", index_,
-                sub_, node_);
+  std::snprintf(b, sizeof(b), "%s 0x%04X:%02X on node %u", is_upload_ ? "read" : "write", index_, sub_, node_);
   return b;
 }
 
@@ -78,8 +77,8 @@ void SdoClient::sendDownloadSegment(double now) {
   const bool last = offset_ + len == buffer_.size();
   uint8_t d[7] = {0};
   std::memcpy(d, buffer_.data() + offset_, len);
-  const uint8_t cmd = static_cast<uint8_t>((kCcsDownloadSegment << 5) | (toggle_ << 4) |
-                                           ((7 - len) << 1) | (last ? 1 : 0));
+  const uint8_t cmd =
+      static_cast<uint8_t>((kCcsDownloadSegment << 5) | (toggle_ << 4) | ((7 - len) << 1) | (last ? 1 : 0));
   offset_ += len;
   send_(segment(kCobSdoRx + node_, cmd, d));
 }
@@ -139,8 +138,8 @@ bool SdoClient::onFrame(const can_frame& f, double now) {
       buffer_.insert(buffer_.end(), f.data + 1, f.data + 1 + n);
       if (b & 0x1) {
         if (expected_size_ != 0 && buffer_.size() != expected_size_) {
-          abortTransfer(kAbortTypeLength, "received " + std::to_string(buffer_.size()) +
-                                              " bytes, server announced " + std::to_string(expected_size_));
+          abortTransfer(kAbortTypeLength, "received " + std::to_string(buffer_.size()) + " bytes, server announced " +
+                                              std::to_string(expected_size_));
         } else {
           finish(true, 0, "");
         }

@@ -112,8 +112,8 @@ bool SdoServer::onRequest(const can_frame& f, can_frame* out) {
       uint8_t d[7] = {0};
       std::memcpy(d, buffer_.data() + offset_, len);
       offset_ += len;
-      *out = segment(cob, static_cast<uint8_t>((kScsUploadSegment << 5) | (toggle_ << 4) |
-                                               ((7 - len) << 1) | (last ? 1 : 0)), d);
+      *out = segment(
+          cob, static_cast<uint8_t>((kScsUploadSegment << 5) | (toggle_ << 4) | ((7 - len) << 1) | (last ? 1 : 0)), d);
       toggle_ = !toggle_;
       if (last) state_ = State::kIdle;
       return true;

@@ -12,8 +12,7 @@ using cia402::State;
 
 namespace {
 using binloc::kTwoPi;
-constexpr uint8_t kErrGeneric = 0x01, kErrCurrent = 0x02, kErrCommunication = 0x10,
-                  kErrProfile = 0x20;
+constexpr uint8_t kErrGeneric = 0x01, kErrCurrent = 0x02, kErrCommunication = 0x10, kErrProfile = 0x20;
 
 double rampToward(double value, double target, double rate, double dt) {
   const double step = rate * dt;
@@ -38,19 +37,19 @@ void SimDrive::buildObjectDictionary() {
   const auto ro = Access::kReadOnly, rw = Access::kReadWrite, co = Access::kConst;
   od_.add(0x1000, 0, 4, co, false, 0x00020192);  // CiA 402 drive, servo
   od_.add(0x1001, 0, 1, ro, false, 0);
-  od_.add(0x1006, 0, 4, rw, false, 0);           // communication cycle period, us
+  od_.add(0x1006, 0, 4, rw, false, 0);  // communication cycle period, us
   od_.addString(0x1008, 0, co, "binloc simulated CiA 402 neck drive");
   if (config_.heartbeat_consumer) {
     od_.add(0x1016, 0, 1, co, false, kConsumers);  // heartbeat consumer: (node << 16) | time ms
     for (uint8_t s = 1; s <= kConsumers; ++s) od_.add(0x1016, s, 4, rw, false, 0);
   }
-  od_.add(0x1017, 0, 2, rw, false, 0);           // heartbeat producer time, ms
+  od_.add(0x1017, 0, 2, rw, false, 0);  // heartbeat producer time, ms
   if (config_.node_guarding) {
     od_.add(0x100C, 0, 2, rw, false, 0);  // guard time, ms
     od_.add(0x100D, 0, 1, rw, false, 0);  // life time factor
   }
   od_.add(0x1018, 0, 1, co, false, 4);
-  od_.add(0x1018, 1, 4, co, false, 0);           // vendor id: not registered
+  od_.add(0x1018, 1, 4, co, false, 0);  // vendor id: not registered
   od_.add(0x1018, 2, 4, co, false, 0x0402);
   od_.add(0x1018, 3, 4, co, false, 1);
   od_.add(0x1018, 4, 4, co, false, id);
@@ -70,15 +69,15 @@ void SimDrive::buildObjectDictionary() {
       od_.add(0x1A00 + n, s, 4, rw, false, (n == 0 && s == 1) ? 0x60410010 : 0);
     }
   }
-  od_.addString(0x2000, 0, rw, "");              // free label (exercises segmented download)
+  od_.addString(0x2000, 0, rw, "");  // free label (exercises segmented download)
   od_.add(0x603F, 0, 2, ro, true, 0);
   if (config_.heartbeat_consumer || config_.node_guarding) {
     od_.add(0x6007, 0, 2, rw, false, 1, true);  // abort connection: fault
   }
   od_.add(0x6040, 0, 2, rw, true, 0);
   od_.add(0x6041, 0, 2, ro, true, cia402::statusBits(State::kSwitchOnDisabled));
-  od_.add(0x605A, 0, 2, rw, false, 2, true);     // quick stop: ramp, then switch on disabled
-  od_.add(0x605C, 0, 2, rw, false, 1, true);     // disable operation: ramp down first
+  od_.add(0x605A, 0, 2, rw, false, 2, true);  // quick stop: ramp, then switch on disabled
+  od_.add(0x605C, 0, 2, rw, false, 1, true);  // disable operation: ramp down first
   od_.add(0x6060, 0, 1, rw, true, 0, true);
   od_.add(0x6061, 0, 1, ro, true, 0, true);
   od_.add(0x6064, 0, 4, ro, true, counts(config_.initial_position), true);
@@ -100,16 +99,14 @@ void SimDrive::buildObjectDictionary() {
   od_.add(0x608F, 1, 4, rw, false, cpr);  // encoder increments
   od_.add(0x608F, 2, 4, rw, false, 1);    //   per motor revolution
   od_.add(0x6091, 0, 1, co, false, 2);
-  od_.add(0x6091, 1, 4, rw, false, 1);    // motor revolutions
-  od_.add(0x6091, 2, 4, rw, false, 1);    //   per shaft revolution
+  od_.add(0x6091, 1, 4, rw, false, 1);  // motor revolutions
+  od_.add(0x6091, 2, 4, rw, false, 1);  //   per shaft revolution
   od_.add(0x6092, 0, 1, co, false, 2);
   od_.add(0x6092, 1, 4, rw, false, cpr);  // feed (position units)
   od_.add(0x6092, 2, 4, rw, false, 1);    //   per shaft revolution
 }
 
-bool SimDrive::pdoValid(uint16_t comm_index) const {
-  return !(od_.get(comm_index, 1) & kPdoCobInvalid);
-}
+bool SimDrive::pdoValid(uint16_t comm_index) const { return !(od_.get(comm_index, 1) & kPdoCobInvalid); }
 
 uint32_t SimDrive::validateWrite(const ObjectEntry& e, const std::vector<uint8_t>& data) const {
   const uint64_t v = getLe(data.data(), static_cast<int>(std::min<size_t>(data.size(), 8)));
@@ -142,7 +139,8 @@ uint32_t SimDrive::validateWrite(const ObjectEntry& e, const std::vector<uint8_t
   if (e.index == 0x6060) {
     const int8_t mode = static_cast<int8_t>(v);
     return (mode == 0 || (mode > 0 && mode <= 32 && (config_.supported_modes & (1u << (mode - 1)))))
-               ? 0 : sdo::kAbortValueRange;
+               ? 0
+               : sdo::kAbortValueRange;
   }
   if (e.index == 0x6007) {
     const int16_t code = static_cast<int16_t>(v);
@@ -252,9 +250,15 @@ void SimDrive::onFrame(const can_frame& f, double now) {
 
 void SimDrive::onNmt(NmtCommand command, double now) {
   switch (command) {
-    case NmtCommand::kStart: nmt_ = NmtState::kOperational; break;
-    case NmtCommand::kStop: nmt_ = NmtState::kStopped; break;
-    case NmtCommand::kEnterPreOperational: nmt_ = NmtState::kPreOperational; break;
+    case NmtCommand::kStart:
+      nmt_ = NmtState::kOperational;
+      break;
+    case NmtCommand::kStop:
+      nmt_ = NmtState::kStopped;
+      break;
+    case NmtCommand::kEnterPreOperational:
+      nmt_ = NmtState::kPreOperational;
+      break;
     case NmtCommand::kResetNode:
       od_.restoreDefaults(0x0000, 0xFFFF);
       state_ = State::kSwitchOnDisabled;
@@ -323,9 +327,15 @@ void SimDrive::sendTpdo(int n) {
 
 void SimDrive::inject(Fault fault, double now) {
   switch (fault) {
-    case Fault::kFollowingError: raiseFault(0x8611, kErrProfile, false, now); break;
-    case Fault::kOverCurrent: raiseFault(0x2310, kErrCurrent, true, now); break;
-    case Fault::kHeartbeatStop: heartbeat_dead_ = true; break;
+    case Fault::kFollowingError:
+      raiseFault(0x8611, kErrProfile, false, now);
+      break;
+    case Fault::kOverCurrent:
+      raiseFault(0x2310, kErrCurrent, true, now);
+      break;
+    case Fault::kHeartbeatStop:
+      heartbeat_dead_ = true;
+      break;
   }
 }
 
@@ -443,8 +453,7 @@ void SimDrive::advance(double now) {
       state_ = state_ == State::kQuickStopActive ? State::kSwitchOnDisabled : State::kFault;
     }
   }
-  const bool torque = !torque_cut_ && (state_ == State::kOperationEnabled ||
-                                       state_ == State::kQuickStopActive ||
+  const bool torque = !torque_cut_ && (state_ == State::kOperationEnabled || state_ == State::kQuickStopActive ||
                                        state_ == State::kFaultReactionActive);
   motor_.advance(dt, vref, torque);
   internal_limit_ = soft_limit || motor_.atStop();

@@ -82,8 +82,8 @@ class CanNeckNodelet : public nodelet::Nodelet {
   struct Joint {
     CanNeckJoint params;
     NeckDriveMaster* master = nullptr;
-    double last_sample = -1.0;              // TPDO time of the last joint_states entry
-    std::string last_fault, last_note;      // the texts last logged
+    double last_sample = -1.0;          // TPDO time of the last joint_states entry
+    std::string last_fault, last_note;  // the texts last logged
   };
 
   void onInit() override {
@@ -159,8 +159,10 @@ class CanNeckNodelet : public nodelet::Nodelet {
     }
     intruder_ = caller;
     intruder_time_ = now;
-    NODELET_ERROR_THROTTLE(1.0, "CanNeckNodelet: refusing neck/command from %s: %s is commanding the neck (two "
-                           "publishers on neck/command; stop one of them)", caller.c_str(), commander_.c_str());
+    NODELET_ERROR_THROTTLE(1.0,
+                           "CanNeckNodelet: refusing neck/command from %s: %s is commanding the neck (two "
+                           "publishers on neck/command; stop one of them)",
+                           caller.c_str(), commander_.c_str());
     return false;
   }
 
@@ -171,16 +173,17 @@ class CanNeckNodelet : public nodelet::Nodelet {
     const binloc_msgs::NeckCommand::ConstPtr msg = event.getConstMessage();
     const size_t n = msg->name.size();
     if (msg->mode.size() != n || msg->velocity.size() != n || msg->position.size() != n) {
-      return refuseCommand("name, mode, velocity and position must have one entry per joint, got " +
-                           std::to_string(n) + ", " + std::to_string(msg->mode.size()) + ", " +
-                           std::to_string(msg->velocity.size()) + " and " + std::to_string(msg->position.size()));
+      return refuseCommand("name, mode, velocity and position must have one entry per joint, got " + std::to_string(n) +
+                           ", " + std::to_string(msg->mode.size()) + ", " + std::to_string(msg->velocity.size()) +
+                           " and " + std::to_string(msg->position.size()));
     }
     for (size_t i = 0; i < n; ++i) {
       const std::string& name = msg->name[i];
       if (!by_name_.count(name)) return refuseCommand("unknown joint '" + name + "' (this driver has: " + known_ + ")");
       const uint8_t mode = msg->mode[i];
       if (mode != binloc_msgs::NeckCommand::POSITION && mode != binloc_msgs::NeckCommand::VELOCITY) {
-        return refuseCommand("joint '" + name + "': unknown mode " + std::to_string(mode) + " (VELOCITY=0, POSITION=1)");
+        return refuseCommand("joint '" + name + "': unknown mode " + std::to_string(mode) +
+                             " (VELOCITY=0, POSITION=1)");
       }
       const bool position = mode == binloc_msgs::NeckCommand::POSITION;
       if (!std::isfinite(position ? msg->position[i] : msg->velocity[i])) {
@@ -268,7 +271,8 @@ class CanNeckNodelet : public nodelet::Nodelet {
     } else if (!enabled) {
       d.summary(DiagnosticStatus::WARN, std::string("drive ") + cia402::stateName(s.drive_state) + " (call ~enable)");
     } else {
-      d.summary(DiagnosticStatus::OK, s.watchdog_stopped ? "enabled, holding (no recent command)" : "enabled, following commands");
+      d.summary(DiagnosticStatus::OK,
+                s.watchdog_stopped ? "enabled, holding (no recent command)" : "enabled, following commands");
     }
     char sw[8];
     std::snprintf(sw, sizeof(sw), "0x%04X", s.statusword);
@@ -356,9 +360,12 @@ class CanNeckNodelet : public nodelet::Nodelet {
   }
 
   bool onDisable(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-    res.success = forAll(&NeckDriveMaster::disable, [](const NeckDriveStatus& s) {
-      return s.drive_state != cia402::State::kOperationEnabled && s.drive_state != cia402::State::kQuickStopActive;
-    }, &res.message);
+    res.success = forAll(
+        &NeckDriveMaster::disable,
+        [](const NeckDriveStatus& s) {
+          return s.drive_state != cia402::State::kOperationEnabled && s.drive_state != cia402::State::kQuickStopActive;
+        },
+        &res.message);
     return true;
   }
 
@@ -370,15 +377,15 @@ class CanNeckNodelet : public nodelet::Nodelet {
   std::unique_ptr<canopen::CanopenNetwork> network_;
   std::deque<Joint> joints_;  // a deque: the name index and the diagnostics keep pointers to them
   std::unordered_map<std::string, const Joint*> by_name_;
-  std::string known_;         // the joints' names, for the command's refusals
+  std::string known_;  // the joints' names, for the command's refusals
   std::unique_ptr<binloc::rt::PeriodicExecutive> sync_;
   binloc::rt::LatestValue<binloc::rt::TaskStats> sync_stats_;  // SYNC thread -> diagnostics
   std::atomic<bool> sync_fifo_{false};
   int rt_priority_ = 0;
   double service_timeout_ = 3.0;
   static constexpr double kIntruderReportS = 2.0;
-  double command_timeout_ = 0.3;  // the first joint's: how long a commander keeps the neck
-  std::mutex commander_mutex_;    // the command and diagnostics callbacks may run in parallel
+  double command_timeout_ = 0.3;      // the first joint's: how long a commander keeps the neck
+  std::mutex commander_mutex_;        // the command and diagnostics callbacks may run in parallel
   std::string commander_, intruder_;  // callerids
   double commander_time_ = 0.0, intruder_time_ = 0.0;
   ros::Publisher joint_pub_;

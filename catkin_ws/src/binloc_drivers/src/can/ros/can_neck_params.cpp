@@ -6,8 +6,8 @@
 namespace binloc_drivers {
 
 namespace {
-using XmlRpc::XmlRpcValue;
 using canopen::NeckDriveConfig;
+using XmlRpc::XmlRpcValue;
 
 // One table per kind: a parameter's name and where it goes, read at the top level and in
 // each joint's entry alike.
@@ -41,8 +41,8 @@ const IntParam kInts[] = {
     {"connection_loss_reaction", [](NeckDriveConfig& c) -> int& { return c.connection_loss_reaction; }},
 };
 // A joint's entry may also hold these (the rest of the known names are the tables').
-const char* const kJointOnly[] = {"name", "parent_frame", "child_frame", "axis", "home_at_start", "mode",
-                                   "resume_after_heartbeat_loss"};
+const char* const kJointOnly[] = {
+    "name", "parent_frame", "child_frame", "axis", "home_at_start", "mode", "resume_after_heartbeat_loss"};
 
 class Reader {
  public:
@@ -53,9 +53,12 @@ class Reader {
   bool get(const char* key, double* out, std::string* why) const {
     if (!has(key)) return true;
     const XmlRpcValue& x = at(key);
-    if (x.getType() == XmlRpcValue::TypeDouble) *out = static_cast<const double&>(x);
-    else if (x.getType() == XmlRpcValue::TypeInt) *out = static_cast<const int&>(x);
-    else return wrong(key, "a number", why);
+    if (x.getType() == XmlRpcValue::TypeDouble)
+      *out = static_cast<const double&>(x);
+    else if (x.getType() == XmlRpcValue::TypeInt)
+      *out = static_cast<const int&>(x);
+    else
+      return wrong(key, "a number", why);
     return true;
   }
   bool get(const char* key, int* out, std::string* why) const {
@@ -106,9 +109,12 @@ bool readDrive(const Reader& r, NeckDriveConfig* c, std::string* why) {
 }
 
 bool knownJointKey(const std::string& key) {
-  for (const char* k : kJointOnly) if (key == k) return true;
-  for (const DoubleParam& p : kDoubles) if (key == p.name) return true;
-  for (const IntParam& p : kInts) if (key == p.name) return true;
+  for (const char* k : kJointOnly)
+    if (key == k) return true;
+  for (const DoubleParam& p : kDoubles)
+    if (key == p.name) return true;
+  for (const IntParam& p : kInts)
+    if (key == p.name) return true;
   return false;
 }
 

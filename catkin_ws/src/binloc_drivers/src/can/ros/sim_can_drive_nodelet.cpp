@@ -72,9 +72,10 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
     pnh.param("joint_names", joint_names_, joint_names_);
     if (!can::isValidBusUrl(c.bus_url, &why) || !ids_ok || joint_names_.size() != node_ids.size() || rate <= 0.0 ||
         c.counts_per_revolution <= 0.0 || !(c.motor.stop_min < c.motor.stop_max)) {
-      NODELET_FATAL("SimCanDriveNodelet: bad parameters (%s; node_ids distinct in 1..127, one joint_names entry "
-                    "per node id, truth_rate > 0, counts_per_revolution > 0, stop_min < stop_max); not starting",
-                    why.empty() ? "bus_url ok" : why.c_str());
+      NODELET_FATAL(
+          "SimCanDriveNodelet: bad parameters (%s; node_ids distinct in 1..127, one joint_names entry "
+          "per node id, truth_rate > 0, counts_per_revolution > 0, stop_min < stop_max); not starting",
+          why.empty() ? "bus_url ok" : why.c_str());
       return;
     }
     std::string ids;
@@ -97,14 +98,16 @@ class SimCanDriveNodelet : public nodelet::Nodelet {
               pending_.push_back({d.get(), f});
               res.success = true;
             }
-            res.message = res.success ? name + " injected" : "no drive with node id " + std::to_string(node) + " (fault_node)";
+            res.message =
+                res.success ? name + " injected" : "no drive with node id " + std::to_string(node) + " (fault_node)";
             return true;
           }));
     };
     fault_service("inject_following_error", SimDrive::Fault::kFollowingError);
     fault_service("inject_over_current", SimDrive::Fault::kOverCurrent);
     fault_service("stop_heartbeat", SimDrive::Fault::kHeartbeatStop);
-    truth_timer_ = getNodeHandle().createWallTimer(ros::WallDuration(1.0 / rate), &SimCanDriveNodelet::publishTruth, this);
+    truth_timer_ =
+        getNodeHandle().createWallTimer(ros::WallDuration(1.0 / rate), &SimCanDriveNodelet::publishTruth, this);
     startLoop();
     NODELET_INFO("SimCanDriveNodelet: nodes %s on %s, truth on %s", ids.c_str(), c.bus_url.c_str(), topic.c_str());
   }

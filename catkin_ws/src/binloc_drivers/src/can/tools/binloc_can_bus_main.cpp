@@ -21,8 +21,10 @@ volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
 int usage(const char* why) {
-  std::fprintf(stderr, "binloc_can_bus: %s\nusage: binloc_can_bus [--socket PATH] [--drop RATE] "
-                       "[--delay-ms MS] [--seed N]\n", why);
+  std::fprintf(stderr,
+               "binloc_can_bus: %s\nusage: binloc_can_bus [--socket PATH] [--drop RATE] "
+               "[--delay-ms MS] [--seed N]\n",
+               why);
   return 2;
 }
 }  // namespace
@@ -34,11 +36,16 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (i + 1 >= argc) return usage(("missing value after " + a).c_str());
     const std::string v = argv[++i];
-    if (a == "--socket") path = v;
-    else if (a == "--drop") drop = v;
-    else if (a == "--delay-ms") delay = v;
-    else if (a == "--seed") seed = static_cast<unsigned>(std::strtoul(v.c_str(), nullptr, 10));
-    else return usage(("unknown option " + a).c_str());
+    if (a == "--socket")
+      path = v;
+    else if (a == "--drop")
+      drop = v;
+    else if (a == "--delay-ms")
+      delay = v;
+    else if (a == "--seed")
+      seed = static_cast<unsigned>(std::strtoul(v.c_str(), nullptr, 10));
+    else
+      return usage(("unknown option " + a).c_str());
   }
   binloc_drivers::can::SimCanBus bus(path, seed);
   std::string reply;
@@ -53,7 +60,8 @@ int main(int argc, char** argv) {
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
-  std::fprintf(stderr, "binloc_can_bus: serving %s (drop %s, delay %s ms)\n", path.c_str(), drop.c_str(), delay.c_str());
+  std::fprintf(stderr, "binloc_can_bus: serving %s (drop %s, delay %s ms)\n", path.c_str(), drop.c_str(),
+               delay.c_str());
   binloc_drivers::tools::StdinLines input;
   std::vector<std::string> lines;
   while (!g_stop) {

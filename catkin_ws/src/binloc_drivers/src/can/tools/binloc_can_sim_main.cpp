@@ -22,8 +22,9 @@ volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
 int usage(const std::string& why) {
-  std::fprintf(stderr, "binloc_can_sim: %s\nusage: binloc_can_sim --socket PATH --node-id N "
-                       "[--initial-position RAD] [--counts-per-rev N] [--stop-min RAD] [--stop-max RAD]\n",
+  std::fprintf(stderr,
+               "binloc_can_sim: %s\nusage: binloc_can_sim --socket PATH --node-id N "
+               "[--initial-position RAD] [--counts-per-rev N] [--stop-min RAD] [--stop-max RAD]\n",
                why.c_str());
   return 2;
 }
@@ -42,16 +43,23 @@ int main(int argc, char** argv) {
     char* end = nullptr;
     const double x = std::strtod(v.c_str(), &end);
     const bool numeric = *end == '\0';
-    if (a == "--socket") socket = v;
-    else if (!numeric) return usage("not a number for " + a + ": " + v);
+    if (a == "--socket")
+      socket = v;
+    else if (!numeric)
+      return usage("not a number for " + a + ": " + v);
     else if (a == "--node-id") {
       if (x < 1 || x > 127) return usage("--node-id must be 1..127");
       c.node_id = static_cast<uint8_t>(x);
-    } else if (a == "--initial-position") c.initial_position = x;
-    else if (a == "--counts-per-rev") c.counts_per_revolution = x;
-    else if (a == "--stop-min") c.motor.stop_min = x;
-    else if (a == "--stop-max") c.motor.stop_max = x;
-    else return usage("unknown option " + a);
+    } else if (a == "--initial-position")
+      c.initial_position = x;
+    else if (a == "--counts-per-rev")
+      c.counts_per_revolution = x;
+    else if (a == "--stop-min")
+      c.motor.stop_min = x;
+    else if (a == "--stop-max")
+      c.motor.stop_max = x;
+    else
+      return usage("unknown option " + a);
   }
   c.bus_url = "sim:" + socket;
   SimDrive drive(c);
