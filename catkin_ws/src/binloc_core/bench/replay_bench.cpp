@@ -41,7 +41,7 @@ void BM_PipelineRealTimeFactor(benchmark::State& state) {
     for (size_t i = 0; i < rec.trajectory.size(); ++i) pipeline.addPose(rec.trajectory.time(i), rec.trajectory.pose(i));
     pipeline.addAudio(rec.audio.samples.data(), rec.audio.frames());
     std::vector<EstimateRow> rows;
-    pipeline.process(rows);
+    pipeline.process(&rows);
     rows_per_run = rows.size();
     benchmark::DoNotOptimize(rows.data());
   }
@@ -64,7 +64,7 @@ void BM_ReplayCliRealTimeFactor(benchmark::State& state) {
   const std::string dir = "/tmp/binloc_replay_bench_" + std::to_string(::getpid());
   const std::string wav = dir + "_in.wav", traj = dir + "_traj.csv", out = dir + "_est.csv";
   const double rate = static_cast<double>(state.range(0));
-  writeWav(wav, rate == rec.audio.sample_rate ? rec.audio : resample(rec.audio, rate), WavFormat::Int16);
+  writeWav(wav, rate == rec.audio.sample_rate ? rec.audio : resample(rec.audio, rate), WavFormat::kInt16);
   {
     std::ofstream csv(traj);
     csv.precision(10);

@@ -31,10 +31,10 @@ const char* kCommandChannel = "BINLOC_MOTION_COMMAND";
 const char* kNeckChannel = "BINLOC_NECK_STATE";
 
 // The component's diagnostics policy (diagnostics.h) into diagnostic_updater.
-static_assert(static_cast<int>(Level::ok) == diagnostic_msgs::DiagnosticStatus::OK &&
-                  static_cast<int>(Level::warn) == diagnostic_msgs::DiagnosticStatus::WARN &&
-                  static_cast<int>(Level::error) == diagnostic_msgs::DiagnosticStatus::ERROR &&
-                  static_cast<int>(Level::stale) == diagnostic_msgs::DiagnosticStatus::STALE,
+static_assert(static_cast<int>(Level::kOk) == diagnostic_msgs::DiagnosticStatus::OK &&
+                  static_cast<int>(Level::kWarn) == diagnostic_msgs::DiagnosticStatus::WARN &&
+                  static_cast<int>(Level::kError) == diagnostic_msgs::DiagnosticStatus::ERROR &&
+                  static_cast<int>(Level::kStale) == diagnostic_msgs::DiagnosticStatus::STALE,
               "Level follows diagnostic_msgs' levels");
 void copyStatus(const Status& from, diagnostic_updater::DiagnosticStatusWrapper& to) {
   to.summary(static_cast<unsigned char>(from.level), from.message);
@@ -78,7 +78,7 @@ void BinlocNodelet::onInit() {
   std::string strategy = params_file.empty() ? attributes.strategy : maths.control.strategy, error;
   pnh.param("strategy", strategy, strategy);
   for (const binloc::Param<Attributes>& p : Attributes::table().params()) {  // validated by the component
-    if (p.kind == binloc::ParamKind::boolean) {
+    if (p.kind == binloc::ParamKind::kBoolean) {
       bool value = p.get(attributes) != 0.0;
       pnh.param(p.name, value, value);
       p.set(attributes, value ? 1.0 : 0.0);
@@ -371,7 +371,7 @@ void BinlocNodelet::publisherLoop() {
     }
     if (component_->posteriorPort().fetch()) publishPosterior(component_->posteriorPort().front());
     if (component_->commandPort().fetch()) publishCommand(component_->commandPort().front());
-    while (component_->nextEvent(event)) finishGoal(event);
+    while (component_->nextEvent(&event)) finishGoal(event);
     if (component_->statePort().fetch()) {
       last_state_ = component_->statePort().front();
       toMsg(last_state_, state);
@@ -470,12 +470,12 @@ void BinlocNodelet::finishGoal(const ActivityEvent& event) {
   if (!goals_.finish(event, goal, outcome)) return;
   binloc_msgs::LocalizeResult result;
   toMsg(event.estimate, frames_.head, result.estimate);
-  result.success = outcome.verdict == GoalOutcome::Verdict::succeeded;
+  result.success = outcome.verdict == GoalOutcome::Verdict::kSucceeded;
   result.exception = event.exception.name();
   result.detail = outcome.detail;
-  if (outcome.verdict == GoalOutcome::Verdict::succeeded) {
+  if (outcome.verdict == GoalOutcome::Verdict::kSucceeded) {
     goal.setSucceeded(result, outcome.text);
-  } else if (outcome.verdict == GoalOutcome::Verdict::aborted) {
+  } else if (outcome.verdict == GoalOutcome::Verdict::kAborted) {
     goal.setAborted(result, outcome.text);
   } else {
     goal.setCanceled(result, outcome.text);

@@ -130,7 +130,7 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
     m.jitter_max = t.jitter_max_ns * 1e-9;
   }
   msg.activities.clear();
-  if (port.codel != CodelState::ether) {
+  if (port.codel != CodelState::kEther) {
     binloc_msgs::ActivityState a;
     a.name = port.activity;
     a.instance = port.activity_instance;

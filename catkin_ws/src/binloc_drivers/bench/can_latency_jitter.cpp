@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
   const double end = now() + seconds;
   can_frame f;
   while (now() < end) {
-    if (sniffer->read(f, 10) != can::ReadStatus::kFrame) continue;
+    if (sniffer->read(&f, 10) != can::ReadStatus::kFrame) continue;
     const double t = now();
     if (f.can_id == canopen::kCobSync) {
       if (last_sync >= 0.0) jitter.push_back(std::fabs(t - last_sync - nc.sync_period_s));

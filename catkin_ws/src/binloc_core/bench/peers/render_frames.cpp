@@ -127,7 +127,7 @@ void run(const Options& o) {
       out.samples.insert(out.samples.end(), x.begin(), x.end());
     }
   }
-  binloc::writeWav(o.out + ".wav", out, binloc::WavFormat::Float32);
+  binloc::writeWav(o.out + ".wav", out, binloc::WavFormat::kFloat32);
   if (!csv.flush()) throw std::runtime_error(o.out + ".csv: write failed");
 }
 

@@ -23,18 +23,18 @@ bool JointArray::add(const char* joint, double p, double v) {
 }
 
 JointAxis parseJointAxis(const std::string& name) {
-  for (JointAxis a : {JointAxis::Yaw, JointAxis::Pitch, JointAxis::Roll})
+  for (JointAxis a : {JointAxis::kYaw, JointAxis::kPitch, JointAxis::kRoll})
     if (name == jointAxisName(a)) return a;
   throw std::invalid_argument("unknown joint axis '" + name + "' (yaw, pitch or roll)");
 }
 
 const char* jointAxisName(JointAxis axis) {
   switch (axis) {
-    case JointAxis::Yaw:
+    case JointAxis::kYaw:
       return "yaw";
-    case JointAxis::Pitch:
+    case JointAxis::kPitch:
       return "pitch";
-    case JointAxis::Roll:
+    case JointAxis::kRoll:
       return "roll";
   }
   return "?";
@@ -52,7 +52,7 @@ std::string validateJoints(const std::vector<JointSpec>& joints) {
     if (!(j.min < j.max))
       bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max << " (need min < max)";
     if (!(j.max_speed > 0.0)) bad << " " << j.name << ".max_speed=" << j.max_speed << " (need > 0)";
-    if (j.axis != JointAxis::Yaw) continue;
+    if (j.axis != JointAxis::kYaw) continue;
     ++yaw;
     if (!(j.min < 0.0 && j.max > 0.0))
       bad << " " << j.name << ".min=" << j.min << " " << j.name << ".max=" << j.max
@@ -65,7 +65,7 @@ std::string validateJoints(const std::vector<JointSpec>& joints) {
 
 std::size_t yawJoint(const std::vector<JointSpec>& joints) {
   std::size_t i = 0;
-  while (i < joints.size() && joints[i].axis != JointAxis::Yaw) ++i;
+  while (i < joints.size() && joints[i].axis != JointAxis::kYaw) ++i;
   return i;
 }
 
@@ -79,7 +79,7 @@ Pose2 headFromJoints(const Pose2& mount, const std::vector<JointSpec>& joints, c
   Pose2 head = mount;
   for (const JointSpec& j : joints) {
     const int i = state.find(j.name.c_str());
-    if (j.axis == JointAxis::Yaw && i >= 0) head = head.compose(Pose2{0.0, 0.0, state.position[i]});
+    if (j.axis == JointAxis::kYaw && i >= 0) head = head.compose(Pose2{0.0, 0.0, state.position[i]});
   }
   return head;
 }

@@ -57,15 +57,15 @@ Bounds open(double lo, double hi) { return make(lo, true, hi, true); }
 
 const char* paramKindName(ParamKind kind) {
   switch (kind) {
-    case ParamKind::real:
+    case ParamKind::kReal:
       return "a number";
-    case ParamKind::integer:
+    case ParamKind::kInteger:
       return "an integer";
-    case ParamKind::boolean:
+    case ParamKind::kBoolean:
       return "true or false";
-    case ParamKind::choice:
+    case ParamKind::kChoice:
       return "one of the names";
-    case ParamKind::text:
+    case ParamKind::kText:
       return "a string";
   }
   return "?";
@@ -78,19 +78,19 @@ std::string boundsRefusal(const std::string& name, double value, const Bounds& b
 std::string kindRefusal(const std::string& name, double value, ParamKind kind, double lowest, double highest,
                         const std::vector<std::string>& choices) {
   switch (kind) {
-    case ParamKind::real:
+    case ParamKind::kReal:
       return "";  // any double is stored; validate() judges it
-    case ParamKind::integer:
+    case ParamKind::kInteger:
       if (std::floor(value) == value && value >= lowest && value <= highest) return "";
       return name + " must be an integer in [" + formatNumber(lowest) + ", " + formatNumber(highest) + "] (got " +
              formatNumber(value) + ")";
-    case ParamKind::boolean:
+    case ParamKind::kBoolean:
       if (value == 0.0 || value == 1.0) return "";
       return name + " must be 0 or 1 (got " + formatNumber(value) + ")";
-    case ParamKind::choice:
+    case ParamKind::kChoice:
       if (std::floor(value) == value && value >= 0.0 && value < static_cast<double>(choices.size())) return "";
       return name + " must name one of the choices (got index " + formatNumber(value) + ")";
-    case ParamKind::text:
+    case ParamKind::kText:
       return name + " is a string: set it by name";
   }
   return "";

@@ -5,13 +5,13 @@ namespace component {
 
 const char* codelStateName(CodelState state) {
   switch (state) {
-    case CodelState::ether:
+    case CodelState::kEther:
       return "ether";
-    case CodelState::start:
+    case CodelState::kStart:
       return "start";
-    case CodelState::exec:
+    case CodelState::kExec:
       return "exec";
-    case CodelState::stop:
+    case CodelState::kStop:
       return "stop";
   }
   return "?";
@@ -19,13 +19,13 @@ const char* codelStateName(CodelState state) {
 
 const char* activityEndName(ActivityEnd end) {
   switch (end) {
-    case ActivityEnd::none:
+    case ActivityEnd::kNone:
       return "none";
-    case ActivityEnd::succeeded:
+    case ActivityEnd::kSucceeded:
       return "succeeded";
-    case ActivityEnd::failed:
+    case ActivityEnd::kFailed:
       return "failed";
-    case ActivityEnd::interrupted:
+    case ActivityEnd::kInterrupted:
       return "interrupted";
   }
   return "?";
@@ -43,33 +43,33 @@ void Activity::interrupt() {
 
 Activity::Step Activity::step(ActivityCodels& codels) {
   Step step;
-  if (interrupt_ && (state_ == CodelState::start || state_ == CodelState::exec)) {
-    end_ = ActivityEnd::interrupted;
-    state_ = CodelState::stop;
+  if (interrupt_ && (state_ == CodelState::kStart || state_ == CodelState::kExec)) {
+    end_ = ActivityEnd::kInterrupted;
+    state_ = CodelState::kStop;
   }
   interrupt_ = false;
   switch (state_) {
-    case CodelState::ether:
+    case CodelState::kEther:
       if (pending_ == 0) return step;
       instance_ = pending_;
       pending_ = 0;
-      end_ = ActivityEnd::none;
+      end_ = ActivityEnd::kNone;
       exception_.clear();
       step.started = instance_;
       state_ = codels.startCodel();
       break;
-    case CodelState::start:  // a start codel that yielded start again runs once more
+    case CodelState::kStart:  // a start codel that yielded start again runs once more
       state_ = codels.startCodel();
       break;
-    case CodelState::exec:
+    case CodelState::kExec:
       state_ = codels.execCodel();
       break;
-    case CodelState::stop:
+    case CodelState::kStop:
       codels.stopCodel();
       step.ended = instance_;
-      step.end = end_ == ActivityEnd::none ? ActivityEnd::succeeded : end_;
+      step.end = end_ == ActivityEnd::kNone ? ActivityEnd::kSucceeded : end_;
       step.exception = exception_;
-      state_ = CodelState::ether;
+      state_ = CodelState::kEther;
       instance_ = 0;
       break;
   }

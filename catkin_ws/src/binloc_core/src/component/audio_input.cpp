@@ -25,16 +25,16 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
     if (chunk.first_sample_index != end_index_) {
       contiguous = false;
       if (chunk.first_sample_index > end_index_) {
-        gap.raise(ExceptionCode::e_audio_gap, "%" PRIu64 " samples lost before sample index %" PRIu64,
+        gap.raise(ExceptionCode::kAudioGap, "%" PRIu64 " samples lost before sample index %" PRIu64,
                   chunk.first_sample_index - end_index_, chunk.first_sample_index);
       } else {
-        gap.raise(ExceptionCode::e_audio_gap,
+        gap.raise(ExceptionCode::kAudioGap,
                   "first_sample_index went back from %" PRIu64 " to %" PRIu64 " (capture restarted?)", end_index_,
                   chunk.first_sample_index);
       }
     } else if (chunk.xrun_count > xruns_) {
       contiguous = false;
-      gap.raise(ExceptionCode::e_audio_gap, "device xrun count rose from %u to %u at sample index %" PRIu64, xruns_,
+      gap.raise(ExceptionCode::kAudioGap, "device xrun count rose from %u to %u at sample index %" PRIu64, xruns_,
                 chunk.xrun_count, chunk.first_sample_index);
     }
   }

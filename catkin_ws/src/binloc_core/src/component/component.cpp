@@ -88,7 +88,7 @@ std::uint32_t Component::localize(const LocalizeGoal& goal, std::string& error) 
   }
   if (!error.empty()) return 0;
   Request r;
-  r.kind = Request::localize;
+  r.kind = Request::Kind::kLocalize;
   r.instance = next_instance_++;
   r.goal = goal;
   if (!queue(r)) {
@@ -102,7 +102,7 @@ std::uint32_t Component::localize(const LocalizeGoal& goal, std::string& error) 
 void Component::interruptLocalize(std::uint32_t instance) {
   std::lock_guard<std::mutex> lock(producers_);
   Request r;
-  r.kind = Request::interrupt;
+  r.kind = Request::Kind::kInterrupt;
   r.instance = instance;
   queue(r);
 }
@@ -110,7 +110,7 @@ void Component::interruptLocalize(std::uint32_t instance) {
 void Component::reset() {
   std::lock_guard<std::mutex> lock(producers_);
   Request r;
-  r.kind = Request::reset;
+  r.kind = Request::Kind::kReset;
   queue(r);
 }
 
@@ -119,7 +119,7 @@ std::string Component::setAttributes(const Attributes& attributes) {
   const std::string bad = validate(attributes, strategies_);
   if (!bad.empty()) return bad;
   Request r;
-  r.kind = Request::attributes;
+  r.kind = Request::Kind::kAttributes;
   r.attrs = attributes;
   if (!queue(r)) return "the component's request queue is full; retry";
   accepted_ = attributes;
@@ -146,7 +146,7 @@ void Component::drainInputs() {
     audio_in_.popFront();
   }
   StampedPose pose;
-  while (pose_in_.tryPop(pose)) {
+  while (pose_in_.tryPop(&pose)) {
     if (std::isfinite(pose.stamp) && std::isfinite(pose.pose.x) && std::isfinite(pose.pose.y) &&
         std::isfinite(pose.pose.yaw)) {
       poses_.push(pose);
@@ -226,7 +226,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
   head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, head);
   if (!head_pose_known_) {
     ++tf_misses_;
-    last_tf_miss_.raise(ExceptionCode::e_no_tf, "no odom -> head pose within %.3f s of the window at t = %.3f s",
+    last_tf_miss_.raise(ExceptionCode::kNoTf, "no odom -> head pose within %.3f s of the window at t = %.3f s",
                         attrs_.tf_tolerance, t);
     last_exception_ = last_tf_miss_;
     return;
@@ -239,7 +239,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
     // The last resort behind the filter's own checks: never publish it, start the filter over.
     ++posterior_rejections_;
     pipeline_->resetFilter();
-    last_exception_.raise(ExceptionCode::e_nonfinite_posterior,
+    last_exception_.raise(ExceptionCode::kNonfinitePosterior,
                           "the posterior of the window at t = %.3f s was not finite: not published, filter reset "
                           "(it self-initialises from the next active window)",
                           t);
@@ -270,25 +270,25 @@ void Component::lockPhase(std::int64_t release_ns) {
 
 void Component::drainRequests() {
   Request r;
-  while (requests_.tryPop(r)) {
+  while (requests_.tryPop(&r)) {
     switch (r.kind) {
-      case Request::localize:
+      case Request::Kind::kLocalize:
         // An earlier request that never started ends as interrupted by this one.
-        if (localize_.pending() != 0) emitEnd(localize_.pending(), ActivityEnd::interrupted, Exception());
+        if (localize_.pending() != 0) emitEnd(localize_.pending(), ActivityEnd::kInterrupted, Exception());
         pending_goal_ = r.goal;
         localize_.request(r.instance);
         break;
-      case Request::interrupt:
+      case Request::Kind::kInterrupt:
         if (localize_.pending() != 0 && (r.instance == 0 || r.instance == localize_.pending())) {
-          emitEnd(localize_.pending(), ActivityEnd::interrupted, Exception());
+          emitEnd(localize_.pending(), ActivityEnd::kInterrupted, Exception());
           localize_.dropPending();
         }
         if (r.instance == 0 || r.instance == localize_.instance()) localize_.interrupt();
         break;
-      case Request::reset:
+      case Request::Kind::kReset:
         pipeline_->resetFilter();
         break;
-      case Request::attributes:
+      case Request::Kind::kAttributes:
         if (std::strcmp(r.attrs.strategy, attrs_.strategy) != 0) pipeline_->selectStrategy(r.attrs.strategy);
         attrs_ = r.attrs;
         break;
@@ -301,7 +301,7 @@ void Component::controlTask(std::int64_t release_ns) {
   drainRequests();
   const Activity::Step step = localize_.step(*this);
   if (step.ended != 0) {
-    if (step.end == ActivityEnd::failed) last_exception_ = step.exception;
+    if (step.end == ActivityEnd::kFailed) last_exception_ = step.exception;
     emitEnd(step.ended, step.end, step.exception);
   }
 }
@@ -327,7 +327,7 @@ CodelState Component::startCodel() {
     pipeline_->selectStrategy(attrs_.strategy);
   }
   pipeline_->resetControl();
-  return CodelState::exec;
+  return CodelState::kExec;
 }
 
 CodelState Component::execCodel() {
@@ -335,26 +335,26 @@ CodelState Component::execCodel() {
   Exception e;
   const std::int64_t audio_ref = std::max(last_audio_ns_, goal_start_ns_);
   if (neck_.fault) {
-    e.raise(ExceptionCode::e_neck_fault, "neck drive fault: %s", neck_.detail);
+    e.raise(ExceptionCode::kNeckFault, "neck drive fault: %s", neck_.detail);
   } else if (seconds(now - audio_ref) > attrs_.no_audio_timeout) {
-    e.raise(ExceptionCode::e_no_audio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now - audio_ref),
+    e.raise(ExceptionCode::kNoAudio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now - audio_ref),
             attrs_.no_audio_timeout);
   } else if (audio_.gaps() != goal_gaps_) {
     e = last_gap_;
   } else if (tf_misses_ != goal_tf_misses_) {
     e = last_tf_miss_;
   } else if (goal_.timeout > 0.0 && seconds(now - goal_start_ns_) > goal_.timeout) {
-    e.raise(ExceptionCode::e_timeout, "entropy still above %.3f nats after the goal's %.1f s", goal_threshold_,
+    e.raise(ExceptionCode::kTimeout, "entropy still above %.3f nats after the goal's %.1f s", goal_threshold_,
             goal_.timeout);
   }
   if (e) {
     localize_.fail(e);
-    return CodelState::stop;
+    return CodelState::kStop;
   }
   const PosteriorPort& post = posterior_.lastPublished();
   if (goalEntropy(post) < goal_threshold_) {  // every track initialised and certain
     localize_.succeed();
-    return CodelState::stop;
+    return CodelState::kStop;
   }
   CommandPort& cmd = command_.back();
   pipeline_->control(neck_.joints, cmd);
@@ -365,7 +365,7 @@ CodelState Component::execCodel() {
   cmd.header.release_ns = control_release_ns_;
   copyName(cmd.strategy, attrs_.strategy);
   command_.publish();
-  return CodelState::exec;
+  return CodelState::kExec;
 }
 
 void Component::stopCodel() {

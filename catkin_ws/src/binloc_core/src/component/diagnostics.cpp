@@ -21,13 +21,13 @@ void Status::add(const std::string& key, std::uint64_t value) { add(key, printed
 Status taskStatus(const StatePort& state, std::size_t task) {
   Status status;
   if (task >= state.task_count) {
-    status.level = Level::stale;
+    status.level = Level::kStale;
     status.message = "task not running yet";
     return status;
   }
   const rt::TaskStats& t = state.tasks[task];
   if (t.deadline_misses > 0) {
-    status.level = Level::warn;
+    status.level = Level::kWarn;
     status.message = printed(t.deadline_misses) + " deadline misses in " + printed(t.cycles) + " runs";
   } else {
     status.message = printed(t.cycles) + " runs, no deadline miss";
@@ -48,18 +48,18 @@ Status taskStatus(const StatePort& state, std::size_t task) {
 Status inputStatus(const StatePort& s) {
   Status status;
   if (s.audio_age < 0.0) {
-    status.level = Level::warn;
+    status.level = Level::kWarn;
     status.message = "no audio yet";
   } else if (s.audio_age > 0.5) {
     char text[64];
     std::snprintf(text, sizeof text, "no audio for %.1f s", s.audio_age);
-    status.level = Level::error;
+    status.level = Level::kError;
     status.message = text;
   } else if (!s.head_pose_known) {
-    status.level = Level::error;
+    status.level = Level::kError;
     status.message = "head pose (odom -> head) unknown";
   } else if (s.neck_fault) {
-    status.level = Level::error;
+    status.level = Level::kError;
     status.message = "neck fault";
   } else {
     status.message = "audio, head pose and neck ok";
@@ -85,10 +85,10 @@ Status BadNumberReport::report(const StatePort& s) {
   const std::uint64_t rejected = s.posterior_rejections - rejections_reported_;
   const std::uint64_t fresh = all - reported_;
   if (rejected > 0) {
-    status.level = Level::error;
+    status.level = Level::kError;
     status.message = printed(rejected) + " non-finite posteriors not published, filter reset";
   } else if (fresh > 0) {
-    status.level = Level::warn;
+    status.level = Level::kWarn;
     status.message = printed(fresh) + " bad numbers skipped since the last report (" + printed(all) + " in total)";
   } else {
     status.message = "none since the last report (" + printed(all) + " in total)";

@@ -8,21 +8,21 @@ namespace component {
 
 const char* exceptionName(ExceptionCode code) {
   switch (code) {
-    case ExceptionCode::none:
+    case ExceptionCode::kNone:
       return "";
-    case ExceptionCode::e_no_audio:
+    case ExceptionCode::kNoAudio:
       return "e_no_audio";
-    case ExceptionCode::e_audio_gap:
+    case ExceptionCode::kAudioGap:
       return "e_audio_gap";
-    case ExceptionCode::e_neck_fault:
+    case ExceptionCode::kNeckFault:
       return "e_neck_fault";
-    case ExceptionCode::e_no_tf:
+    case ExceptionCode::kNoTf:
       return "e_no_tf";
-    case ExceptionCode::e_bad_param:
+    case ExceptionCode::kBadParam:
       return "e_bad_param";
-    case ExceptionCode::e_timeout:
+    case ExceptionCode::kTimeout:
       return "e_timeout";
-    case ExceptionCode::e_nonfinite_posterior:
+    case ExceptionCode::kNonfinitePosterior:
       return "e_nonfinite_posterior";
   }
   return "e_unknown";

@@ -5,16 +5,16 @@ namespace component {
 
 GoalOutcome goalOutcome(const ActivityEvent& event, const std::string& interrupt_reason) {
   GoalOutcome o;
-  if (event.end == ActivityEnd::succeeded) {
-    o.verdict = GoalOutcome::Verdict::succeeded;
+  if (event.end == ActivityEnd::kSucceeded) {
+    o.verdict = GoalOutcome::Verdict::kSucceeded;
     o.text = "entropy below the goal's threshold";
     o.detail = event.exception.detail;
-  } else if (event.end == ActivityEnd::failed) {
-    o.verdict = GoalOutcome::Verdict::aborted;
+  } else if (event.end == ActivityEnd::kFailed) {
+    o.verdict = GoalOutcome::Verdict::kAborted;
     o.text = std::string(event.exception.name()) + ": " + event.exception.detail;
     o.detail = event.exception.detail;
   } else {
-    o.verdict = GoalOutcome::Verdict::canceled;
+    o.verdict = GoalOutcome::Verdict::kCanceled;
     o.text = interrupt_reason.empty() ? "interrupted" : interrupt_reason;
     o.detail = o.text;
   }

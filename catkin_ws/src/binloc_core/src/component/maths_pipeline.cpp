@@ -30,7 +30,7 @@ MathsPipeline::MathsPipeline(const MathsConfig& config)
 std::vector<std::string> MathsPipeline::strategies() const {
   std::vector<std::string> names;
   for (Strategy s :
-       {Strategy::Static, Strategy::Rotation, Strategy::Circular, Strategy::InfoGradient, Strategy::InfoHorizon}) {
+       {Strategy::kStatic, Strategy::kRotation, Strategy::kCircular, Strategy::kInfoGradient, Strategy::kInfoHorizon}) {
     names.push_back(strategyName(s));
   }
   return names;

@@ -19,7 +19,7 @@ double clampSym(double v, double limit) { return std::clamp(v, -limit, limit); }
 }  // namespace
 
 HeadVelocity projectFeasible(const HeadVelocity& v, BaseKind base, double neck_angle) {
-  if (base == BaseKind::Holonomic) return v;
+  if (base == BaseKind::kHolonomic) return v;
   const Eigen::Vector2d e = baseForwardInHead(neck_angle);
   HeadVelocity out = v;
   out.linear = e.dot(v.linear) * e;
@@ -92,7 +92,7 @@ BaseAndNeck splitRotation(const HeadVelocity& v, double neck_angle, const JointS
   cmd.base_wz = clampSym(v.yaw_rate - neck, limits.max_base_yaw_rate);
   const Eigen::Vector2d linear = rotate(neck_angle, v.linear);  // head frame -> base_link
   cmd.base_vx = linear.x();
-  cmd.base_vy = base == BaseKind::Holonomic ? linear.y() : 0.0;
+  cmd.base_vy = base == BaseKind::kHolonomic ? linear.y() : 0.0;
   return cmd;
 }
 

@@ -44,14 +44,14 @@ void Controller::reset() {
 
 HeadVelocity Controller::desiredVelocity(const Mixture& posterior, double neck_angle) {
   HeadVelocity v;
-  if (strategy_ == Strategy::Static) return v;
-  if (strategy_ == Strategy::Rotation) {
+  if (strategy_ == Strategy::kStatic) return v;
+  if (strategy_ == Strategy::kRotation) {
     v.yaw_rate = params_.rotation_rate;
     return v;
   }
   if (posterior.empty()) return v;  // nothing to reason on before the filter initialises
   switch (strategy_) {
-    case Strategy::Circular: {
+    case Strategy::kCircular: {
       // Tangential velocity around the estimate, and the yaw rate that keeps its bearing
       // (bearing rate = -v/|s| - yaw rate), plus a term turning the head towards it.
       const Eigen::Vector2d s = controlBelief(posterior, params_.use_most_probable).mean;
@@ -61,14 +61,14 @@ HeadVelocity Controller::desiredVelocity(const Mixture& posterior, double neck_a
       v.yaw_rate = -params_.circular_speed / d + params_.circular_facing_gain * std::atan2(s.y(), s.x());
       return v;
     }
-    case Strategy::InfoGradient: {
+    case Strategy::kInfoGradient: {
       const PredictedItdVariance f(model_, controlBelief(posterior, params_.use_most_probable),
                                    params_.itd_noise_std * params_.itd_noise_std, weights_);
       diagnostics_.predicted_itd_variance = f.value(Eigen::Vector3d::Zero());
       diagnostics_.gradient = f.gradientAtZero();
       return ascentVelocity(diagnostics_.gradient, params_.limits, params_.base, neck_angle);
     }
-    case Strategy::InfoHorizon: {
+    case Strategy::kInfoHorizon: {
       v = planner_.plan(posterior, neck_angle, previous_);
       diagnostics_.horizon_cost = planner_.lastCost();
       diagnostics_.horizon_evaluations = planner_.lastEvaluations();

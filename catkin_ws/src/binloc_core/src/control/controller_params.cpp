@@ -11,11 +11,11 @@ struct StrategyName {
   Strategy strategy;
   const char* name;
 };
-constexpr StrategyName kStrategies[] = {{Strategy::Static, "static"},
-                                        {Strategy::Rotation, "rotation"},
-                                        {Strategy::Circular, "circular"},
-                                        {Strategy::InfoGradient, "info_gradient"},
-                                        {Strategy::InfoHorizon, "info_horizon"}};
+constexpr StrategyName kStrategies[] = {{Strategy::kStatic, "static"},
+                                        {Strategy::kRotation, "rotation"},
+                                        {Strategy::kCircular, "circular"},
+                                        {Strategy::kInfoGradient, "info_gradient"},
+                                        {Strategy::kInfoHorizon, "info_horizon"}};
 
 }  // namespace
 
@@ -33,8 +33,8 @@ const char* strategyName(Strategy strategy) {
 }
 
 BaseKind parseBaseKind(const std::string& name) {
-  if (name == "holonomic") return BaseKind::Holonomic;
-  if (name == "differential") return BaseKind::Differential;
+  if (name == "holonomic") return BaseKind::kHolonomic;
+  if (name == "differential") return BaseKind::kDifferential;
   throw std::invalid_argument("unknown base kind '" + name + "' (expected holonomic or differential)");
 }
 
@@ -59,7 +59,7 @@ const ParamTable<ControllerParams>& ControllerParams::table() {
       ParamTable<P>("controller")
           .text("strategy", &P::strategy, "static, rotation, circular, info_gradient or info_horizon")
           .real("period", &P::period, openClosed(0.0, 1.0), "s", "control period")
-          .choice("base", &P::base, {{"holonomic", BaseKind::Holonomic}, {"differential", BaseKind::Differential}},
+          .choice("base", &P::base, {{"holonomic", BaseKind::kHolonomic}, {"differential", BaseKind::kDifferential}},
                   "kind of mobile base")
           .nest("limits", &P::limits, MotionLimits::table())
           .boolean("use_most_probable", &P::use_most_probable,

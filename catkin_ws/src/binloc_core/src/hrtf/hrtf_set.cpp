@@ -225,7 +225,7 @@ HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std:
   for (size_t i = 0; i < n; ++i) {
     const double az = wrapAngle(-kPi + (i + 1) * set.grid_step_);
     set.azimuths_.push_back(az);
-    set.interpolate(az, pair);
+    set.interpolate(az, &pair);
     set.left_.push_back(pair.left);
     set.right_.push_back(pair.right);
     set.delay_left_.push_back(pair.delay_left);
@@ -240,7 +240,7 @@ size_t HrtfSet::nearestIndex(double azimuth_rad) const {
   return static_cast<size_t>(((static_cast<long>(k) % n) + n) % n);
 }
 
-void HrtfSet::interpolate(double azimuth_rad, HrirPair& out) const {
+void HrtfSet::interpolate(double azimuth_rad, HrirPair* out) const {
   // Bracketing measurements on the (wrapped) ring and the linear weight between them.
   const double az = wrapAngle(azimuth_rad);
   const size_t m = measured_az_.size();
@@ -268,14 +268,14 @@ void HrtfSet::interpolate(double azimuth_rad, HrirPair& out) const {
       for (size_t k = 0; k < bins; ++k, delay0.next(), delay1.next())
         spectrum[k] = (1.0 - w) * a0[k] * delay0.value() + w * a1[k] * delay1.value();
     }
-    (ear == 0 ? out.left : out.right) = inverseRealDft(spectrum, aligned_fft_, taps_);
-    (ear == 0 ? out.delay_left : out.delay_right) = delay;
+    (ear == 0 ? out->left : out->right) = inverseRealDft(spectrum, aligned_fft_, taps_);
+    (ear == 0 ? out->delay_left : out->delay_right) = delay;
   }
 }
 
 HrirPair HrtfSet::at(double azimuth_rad) const {
   HrirPair pair;
-  interpolate(azimuth_rad, pair);
+  interpolate(azimuth_rad, &pair);
   return pair;
 }
 

@@ -10,7 +10,7 @@
 namespace binloc {
 namespace {
 
-enum class Direction { Forward, Inverse };
+enum class Direction { kForward, kInverse };
 
 // One plan per (size, direction), made on scratch buffers and executed with FFTW's new-array
 // interface on buffers from fftw_malloc (aligned for SIMD, as the plan assumes).
@@ -23,8 +23,8 @@ fftw_plan cachedPlan(size_t fft_size, Direction direction) {
     fftw_complex* bins = fftw_alloc_complex(fft_size / 2 + 1);
     const int n = static_cast<int>(fft_size);
     const unsigned flags = FFTW_ESTIMATE;
-    plan = direction == Direction::Forward ? fftw_plan_dft_r2c_1d(n, real, bins, flags)
-                                           : fftw_plan_dft_c2r_1d(n, bins, real, flags);
+    plan = direction == Direction::kForward ? fftw_plan_dft_r2c_1d(n, real, bins, flags)
+                                            : fftw_plan_dft_c2r_1d(n, bins, real, flags);
     fftw_free(real);
     fftw_free(bins);
   }
@@ -50,7 +50,7 @@ std::vector<std::complex<double>> forward(const T* x, size_t n, size_t fft_size)
   const size_t copied = std::min(n, fft_size);
   std::copy(x, x + copied, in.data);
   std::fill(in.data + copied, in.data + fft_size, 0.0);
-  fftw_execute_dft_r2c(cachedPlan(fft_size, Direction::Forward), in.data, out.data);
+  fftw_execute_dft_r2c(cachedPlan(fft_size, Direction::kForward), in.data, out.data);
   const auto* bins = reinterpret_cast<const std::complex<double>*>(out.data);
   return std::vector<std::complex<double>>(bins, bins + fft_size / 2 + 1);
 }
@@ -74,7 +74,7 @@ std::vector<double> inverseRealDftFull(const std::vector<std::complex<double>>& 
   std::copy_n(X.begin(), given, spectrum);
   std::fill(spectrum + given, spectrum + bins, 0.0);
   RealBuffer out(fft_size);
-  fftw_execute_dft_c2r(cachedPlan(fft_size, Direction::Inverse), in.data, out.data);
+  fftw_execute_dft_c2r(cachedPlan(fft_size, Direction::kInverse), in.data, out.data);
   std::vector<double> signal(out.data, out.data + fft_size);
   for (double& v : signal) v /= static_cast<double>(fft_size);
   return signal;

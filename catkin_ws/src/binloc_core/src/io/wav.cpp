@@ -59,13 +59,13 @@ void writeWav(const std::string& path, const AudioBuffer& audio, WavFormat forma
   info.samplerate = static_cast<int>(audio.sample_rate + 0.5);
   info.channels = audio.channels;
   switch (format) {
-    case WavFormat::Int16:
+    case WavFormat::kInt16:
       info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_16;
       break;
-    case WavFormat::Int32:
+    case WavFormat::kInt32:
       info.format = SF_FORMAT_WAV | SF_FORMAT_PCM_32;
       break;
-    case WavFormat::Float32:
+    case WavFormat::kFloat32:
       info.format = SF_FORMAT_WAV | SF_FORMAT_FLOAT;
       break;
   }

@@ -59,13 +59,13 @@ double readNumber(const YAML::Node& value, const std::string& key, ParamKind kin
   const std::string shown = value.IsScalar() ? value.Scalar() : std::string("<non-scalar>");
   try {
     switch (kind) {
-      case ParamKind::real:
+      case ParamKind::kReal:
         return value.as<double>();
-      case ParamKind::integer:
+      case ParamKind::kInteger:
         return static_cast<double>(value.as<long long>());
-      case ParamKind::boolean:
+      case ParamKind::kBoolean:
         return value.as<bool>() ? 1.0 : 0.0;
-      case ParamKind::choice: {
+      case ParamKind::kChoice: {
         const std::string name = value.as<std::string>();
         for (std::size_t i = 0; i < choices.size(); ++i)
           if (choices[i] == name) return static_cast<double>(i);
@@ -73,12 +73,12 @@ double readNumber(const YAML::Node& value, const std::string& key, ParamKind kin
         for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
         throw std::runtime_error("parameter '" + key + "': '" + name + "' is not one of: " + list);
       }
-      case ParamKind::text:
+      case ParamKind::kText:
         break;
     }
   } catch (const YAML::Exception&) {
   }
-  const bool ranged = kind == ParamKind::real || kind == ParamKind::integer;
+  const bool ranged = kind == ParamKind::kReal || kind == ParamKind::kInteger;
   throw std::runtime_error("parameter '" + key + "': cannot read '" + shown + "' as " + paramKindName(kind) +
                            (ranged ? " (expected " + bounds.text(unit) + ")" : std::string()));
 }

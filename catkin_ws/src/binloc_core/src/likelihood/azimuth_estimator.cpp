@@ -67,7 +67,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   window_energy_ = 0.0;
   for (size_t i = 0; i < n; ++i) {
     // Periodic Hann: overlapping frames at hop n/2 add up to a constant.
-    window_[i] = params_.window == StftWindow::Hann ? 0.5 - 0.5 * std::cos(2.0 * kPi * i / n) : 1.0;
+    window_[i] = params_.window == StftWindow::kHann ? 0.5 - 0.5 * std::cos(2.0 * kPi * i / n) : 1.0;
     window_energy_ += window_[i] * window_[i];
   }
   frame_ = static_cast<double*>(fftw_malloc(sizeof(double) * n));
@@ -78,7 +78,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
 
   const size_t k = bins(), grid = hrtf.size();
   weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
-  corrected_ = params_.window == StftWindow::Hann;  // the exact w', w'' spectra below need Hann
+  corrected_ = params_.window == StftWindow::kHann;  // the exact w', w'' spectra below need Hann
   model_.resize(6 * grid * k);
   // H_m = sum_l l^m h(l) e^{-j w l} (m = 0, 1, 2) of both ears on the band bins: one complex
   // FFT per m carries both ears, x = h_L + j h_R, H_L(k) = (X(k) + conj X(N-k)) / 2 and

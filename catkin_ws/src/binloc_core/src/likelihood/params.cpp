@@ -11,7 +11,7 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
           .integer("hop", &P::hop, atLeast(1), "samples", "STFT hop, at most frame_length")
           .boolean("interaural_alignment", &P::interaural_alignment,
                    "realign the ears' frames by a first-pass ITD before the final likelihood")
-          .choice("window", &P::window, {{"hann", StftWindow::Hann}, {"rectangular", StftWindow::Rectangular}},
+          .choice("window", &P::window, {{"hann", StftWindow::kHann}, {"rectangular", StftWindow::kRectangular}},
                   "STFT window")
           .real("band_low_hz", &P::band_low_hz, atLeast(0.0), "Hz", "analysis band, lower edge")
           .real("band_high_hz", &P::band_high_hz, above(0.0), "Hz", "analysis band, upper edge")

@@ -76,7 +76,7 @@ BinauralRenderer::BinauralRenderer(const HrtfSet& hrtf, double sample_rate, std:
   new_right_.assign(taps_, 0.0f);
 }
 
-void BinauralRenderer::setHrir(double azimuth, std::vector<float>& left, std::vector<float>& right) const {
+void BinauralRenderer::setHrir(double azimuth, std::vector<float>* left, std::vector<float>* right) const {
   // Linear blend of the two grid HRIRs around the azimuth (their delays differ by a fraction
   // of a sample on a 1-degree grid, so the blend does not smear the delay).
   const size_t n = hrtf_.size();
@@ -86,8 +86,8 @@ void BinauralRenderer::setHrir(double azimuth, std::vector<float>& left, std::ve
   const size_t i0 = static_cast<size_t>(base) % n, i1 = (i0 + 1) % n;
   const std::vector<float>&l0 = hrtf_.left(i0), &l1 = hrtf_.left(i1), &r0 = hrtf_.right(i0), &r1 = hrtf_.right(i1);
   for (size_t k = 0; k < taps_; ++k) {
-    left[taps_ - 1 - k] = static_cast<float>((1.0 - w) * l0[k] + w * l1[k]);
-    right[taps_ - 1 - k] = static_cast<float>((1.0 - w) * r0[k] + w * r1[k]);
+    (*left)[taps_ - 1 - k] = static_cast<float>((1.0 - w) * l0[k] + w * l1[k]);
+    (*right)[taps_ - 1 - k] = static_cast<float>((1.0 - w) * r0[k] + w * r1[k]);
   }
 }
 
@@ -108,7 +108,7 @@ void BinauralRenderer::prime() {
     auto at = [&](long t) { return emitted_[static_cast<size_t>(t + 4 * size) & emitted_mask_]; };
     at_head_[j] = static_cast<float>(gain * lagrange4(at(base - 1), at(base), at(base + 1), at(base + 2), mu));
   }
-  setHrir(old_azimuth_, old_left_, old_right_);
+  setHrir(old_azimuth_, &old_left_, &old_right_);
   primed_ = true;
 }
 
@@ -145,7 +145,7 @@ void BinauralRenderer::render(const Eigen::Vector2d& start, const Eigen::Vector2
           static_cast<float>(params_.reference_distance_m / r * lagrange4(at(b - 1), at(b), at(b + 1), at(b + 2), mu));
     }
     const bool turning = new_azimuth != old_azimuth_;
-    if (turning) setHrir(new_azimuth, new_left_, new_right_);
+    if (turning) setHrir(new_azimuth, &new_left_, &new_right_);
     for (size_t i = 0; i < m; ++i) {
       const float* x = at_head_.data() + i;
       float left = dot(old_left_.data(), x, taps_), right = dot(old_right_.data(), x, taps_);

@@ -23,7 +23,7 @@ void OfflinePipeline::addAudio(const float* interleaved_stereo, size_t frames) {
 
 size_t OfflinePipeline::pendingWindows() const { return (audio_.size() - audio_offset_) / (2 * windowFrames()); }
 
-size_t OfflinePipeline::process(std::vector<EstimateRow>& rows) {
+size_t OfflinePipeline::process(std::vector<EstimateRow>* rows) {
   size_t done = 0;
   const size_t w = windowFrames();
   while (audio_.size() - audio_offset_ >= 2 * w) {
@@ -43,7 +43,7 @@ size_t OfflinePipeline::process(std::vector<EstimateRow>& rows) {
       row.hypotheses = static_cast<int>(chain_.hypotheses().size());
       row.world = pose.transform(row.head.mean);
     }
-    rows.push_back(row);
+    rows->push_back(row);
     ++done;
   }
   return done;

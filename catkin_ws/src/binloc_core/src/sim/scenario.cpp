@@ -47,17 +47,17 @@ void readSignal(const YAML::Node& n, SignalSpec& s, const std::filesystem::path&
   std::string type = "band_noise";
   readOptional(n, "type", type);
   if (type == "band_noise")
-    s.kind = SignalKind::BandNoise;
+    s.kind = SignalKind::kBandNoise;
   else if (type == "white_noise")
-    s.kind = SignalKind::WhiteNoise;
+    s.kind = SignalKind::kWhiteNoise;
   else if (type == "wav")
-    s.kind = SignalKind::Wav;
+    s.kind = SignalKind::kWav;
   else
     throw std::runtime_error("signal.type: '" + type + "' is not band_noise, white_noise or wav");
   readOptional(n, "centre_hz", s.centre_hz);
   readOptional(n, "bandwidth_hz", s.bandwidth_hz);
   readOptional(n, "path", s.wav_path);
-  if (s.kind == SignalKind::Wav) {
+  if (s.kind == SignalKind::kWav) {
     require(!s.wav_path.empty(), "signal.path: a wav signal needs the file's path");
     if (std::filesystem::path(s.wav_path).is_relative()) s.wav_path = (dir / s.wav_path).string();
   }
@@ -80,7 +80,7 @@ void readKinematics(const YAML::Node& n, KinematicsSpec& k) {
   std::string base = k.differential ? "differential" : "holonomic";
   readOptional(n, "base", base);
   try {
-    k.differential = parseBaseKind(base) == BaseKind::Differential;
+    k.differential = parseBaseKind(base) == BaseKind::kDifferential;
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(std::string("kinematics.base: ") + e.what());
   }

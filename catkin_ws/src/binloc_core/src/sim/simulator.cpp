@@ -27,13 +27,13 @@ uint64_t derivedSeed(uint64_t seed, uint32_t stream) {
 std::unique_ptr<SignalSource> makeSignal(const SignalSpec& spec, double fs, uint64_t seed) {
   std::unique_ptr<SignalSource> s;
   switch (spec.kind) {
-    case SignalKind::BandNoise:
+    case SignalKind::kBandNoise:
       s = std::make_unique<BandNoiseSource>(fs, spec.centre_hz, spec.bandwidth_hz, seed);
       break;
-    case SignalKind::WhiteNoise:
+    case SignalKind::kWhiteNoise:
       s = std::make_unique<WhiteNoiseSource>(fs, seed);
       break;
-    case SignalKind::Wav:
+    case SignalKind::kWav:
       s = std::make_unique<WavSource>(resample(readWav(spec.wav_path), fs), fs);
       break;
   }

@@ -55,25 +55,26 @@ TEST(JointChain, ValidationNamesEveryProblem) {
   EXPECT_NE(msg.find("joint name 'neck_joint'"), std::string::npos) << msg;  // the duplicate
   EXPECT_NE(msg.find("2 yaw joints"), std::string::npos) << msg;
   chain[1].name = "tilt";
-  chain[1].axis = JointAxis::Pitch;
+  chain[1].axis = JointAxis::kPitch;
   chain[1].min = 0.5;
   chain[1].max = 0.2;
   chain[1].max_speed = 0.0;
   msg = validateJoints(chain);
   EXPECT_NE(msg.find("tilt.min=0.5 tilt.max=0.2"), std::string::npos) << msg;
   EXPECT_NE(msg.find("tilt.max_speed=0"), std::string::npos) << msg;
-  chain[1] = JointSpec{"tilt", JointAxis::Pitch, 0.0, 0.5, 1.0};  // a pitch joint may be one-sided
+  chain[1] = JointSpec{"tilt", JointAxis::kPitch, 0.0, 0.5, 1.0};  // a pitch joint may be one-sided
   EXPECT_EQ(validateJoints(chain), "");
   chain[0].min = 0.1;  // the yaw joint may not
   EXPECT_NE(validateJoints(chain).find("the yaw joint needs min < 0 < max"), std::string::npos);
   EXPECT_NE(validateJoints({}).find("0 joints"), std::string::npos);
   EXPECT_NE(validateJoints(std::vector<JointSpec>(kMaxJoints + 1)).find("5 joints"), std::string::npos);
-  EXPECT_EQ(parseJointAxis("pitch"), JointAxis::Pitch);
+  EXPECT_EQ(parseJointAxis("pitch"), JointAxis::kPitch);
   EXPECT_THROW(parseJointAxis("z"), std::invalid_argument);
 }
 
 TEST(JointChain, OnlyTheYawJointTurnsTheHeadInThePlane) {
-  const std::vector<JointSpec> pan_tilt{{"tilt", JointAxis::Pitch, -0.5, 0.5, 1.0}, {"pan", JointAxis::Yaw, -2, 2, 1}};
+  const std::vector<JointSpec> pan_tilt{{"tilt", JointAxis::kPitch, -0.5, 0.5, 1.0},
+                                        {"pan", JointAxis::kYaw, -2, 2, 1}};
   EXPECT_EQ(yawJoint(pan_tilt), 1u);
   JointArray state;
   state.add("pan", 0.7);

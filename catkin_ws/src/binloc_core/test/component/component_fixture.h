@@ -67,7 +67,7 @@ class ComponentTest : public ::testing::Test {
   bool runUntilEvent(ActivityEvent& event, int max_cycles = 100) {
     for (int i = 0; i < max_cycles; ++i) {
       cycle();
-      if (component->nextEvent(event)) return true;
+      if (component->nextEvent(&event)) return true;
     }
     return false;
   }

@@ -57,7 +57,7 @@ class RenderedFeed {
     component.commandPort().fetch();
     component.statePort().fetch();
     ActivityEvent event;
-    while (component.nextEvent(event)) {
+    while (component.nextEvent(&event)) {
     }
   }
 

@@ -17,21 +17,21 @@ struct ScriptedCodels : ActivityCodels {
   CodelState startCodel() override {
     log += "S";
     execs = 0;
-    return CodelState::exec;
+    return CodelState::kExec;
   }
   CodelState execCodel() override {
     log += "E";
     if (fail) {
       Exception e;
-      e.raise(ExceptionCode::e_no_audio, "scripted");
+      e.raise(ExceptionCode::kNoAudio, "scripted");
       activity->fail(e);
-      return CodelState::stop;
+      return CodelState::kStop;
     }
     if (++execs >= exec_steps) {
       activity->succeed();
-      return CodelState::stop;
+      return CodelState::kStop;
     }
-    return CodelState::exec;
+    return CodelState::kExec;
   }
   void stopCodel() override { log += "T"; }
 };
@@ -47,13 +47,13 @@ TEST(Activity, RunsStartExecStopOneCodelPerStep) {
   a.request(7);
   Activity::Step s = a.step(c);
   EXPECT_EQ(s.started, 7u);
-  EXPECT_EQ(a.state(), CodelState::exec);
+  EXPECT_EQ(a.state(), CodelState::kExec);
   a.step(c);
   a.step(c);
-  EXPECT_EQ(a.state(), CodelState::stop);
+  EXPECT_EQ(a.state(), CodelState::kStop);
   s = a.step(c);
   EXPECT_EQ(s.ended, 7u);
-  EXPECT_EQ(s.end, ActivityEnd::succeeded);
+  EXPECT_EQ(s.end, ActivityEnd::kSucceeded);
   EXPECT_EQ(c.log, "SEET");
   EXPECT_FALSE(a.running());
   EXPECT_EQ(a.instance(), 0u);
@@ -68,8 +68,8 @@ TEST(Activity, FailureCarriesTheException) {
   a.step(c);
   a.step(c);
   const Activity::Step s = a.step(c);
-  EXPECT_EQ(s.end, ActivityEnd::failed);
-  EXPECT_EQ(s.exception.code, ExceptionCode::e_no_audio);
+  EXPECT_EQ(s.end, ActivityEnd::kFailed);
+  EXPECT_EQ(s.exception.code, ExceptionCode::kNoAudio);
   EXPECT_STREQ(s.exception.name(), "e_no_audio");
   EXPECT_STREQ(s.exception.detail, "scripted");
 }
@@ -84,7 +84,7 @@ TEST(Activity, InterruptRunsTheStopCodelNext) {
   a.interrupt();
   const Activity::Step s = a.step(c);
   EXPECT_EQ(s.ended, 1u);
-  EXPECT_EQ(s.end, ActivityEnd::interrupted);
+  EXPECT_EQ(s.end, ActivityEnd::kInterrupted);
   EXPECT_EQ(c.log, "SET");  // the exec codel did not run after the interrupt
   a.step(c);
   EXPECT_EQ(c.log, "SET");  // nothing pending: stays in ether
@@ -100,7 +100,7 @@ TEST(Activity, ASecondRequestInterruptsTheFirstThenStarts) {
   EXPECT_EQ(a.pending(), 2u);
   Activity::Step s = a.step(c);
   EXPECT_EQ(s.ended, 1u);
-  EXPECT_EQ(s.end, ActivityEnd::interrupted);
+  EXPECT_EQ(s.end, ActivityEnd::kInterrupted);
   EXPECT_EQ(s.started, 0u);  // one codel per step: the new start codel runs next
   s = a.step(c);
   EXPECT_EQ(s.started, 2u);

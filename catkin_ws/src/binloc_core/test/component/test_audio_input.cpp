@@ -66,7 +66,7 @@ TEST(AudioAccumulator, AnIndexJumpIsAGapAndRestartsTheHistory) {
   Exception gap;
   ASSERT_TRUE(acc.ingest(*chunk(0, 30), gap));
   EXPECT_FALSE(acc.ingest(*chunk(40, 10), gap));
-  EXPECT_EQ(gap.code, ExceptionCode::e_audio_gap);
+  EXPECT_EQ(gap.code, ExceptionCode::kAudioGap);
   EXPECT_NE(std::string(gap.detail).find("10 samples lost before sample index 40"), std::string::npos) << gap.detail;
   EXPECT_EQ(acc.gaps(), 1u);
   EXPECT_FALSE(acc.windowReady());  // a window never spans a gap

@@ -49,7 +49,7 @@ TEST_F(ComponentTest, NonFiniteAndSilentAudioIsCountedAndNotAnalysed) {
   // The filter still predicted by the head motion at every window, and published each time.
   EXPECT_EQ(s.filter_steps, 12u);
   EXPECT_EQ(s.posterior_rejections, 0u);
-  EXPECT_EQ(s.last_exception.code, ExceptionCode::none);
+  EXPECT_EQ(s.last_exception.code, ExceptionCode::kNone);
 }
 
 TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
@@ -70,16 +70,16 @@ TEST_F(ComponentTest, ANonFinitePosteriorIsNeverPublishedAndTheGoalGoesOn) {
       EXPECT_EQ(s.posterior_rejections, 1u);
       EXPECT_EQ(s.filter_steps, 2u);
       EXPECT_EQ(script.filter_resets, 1);
-      EXPECT_EQ(s.last_exception.code, ExceptionCode::e_nonfinite_posterior);
+      EXPECT_EQ(s.last_exception.code, ExceptionCode::kNonfinitePosterior);
       EXPECT_STREQ(s.last_exception.name(), "e_nonfinite_posterior");
       EXPECT_NE(std::string(s.last_exception.detail).find("not published, filter reset"), std::string::npos);
-      EXPECT_EQ(s.codel, CodelState::exec) << "the goal must go on";
+      EXPECT_EQ(s.codel, CodelState::kExec) << "the goal must go on";
     }
-    ended = component->nextEvent(event);
+    ended = component->nextEvent(&event);
   }
   ASSERT_TRUE(ended);
   EXPECT_EQ(event.instance, id);
-  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  EXPECT_EQ(event.end, ActivityEnd::kSucceeded);
   EXPECT_TRUE(std::isfinite(event.estimate.tracks[0].entropy));
   EXPECT_EQ(component->statePort().front().posterior_rejections, 1u);
   EXPECT_EQ(component->statePort().front().filter_steps + 1, component->statePort().front().windows);

@@ -20,7 +20,7 @@ TEST_F(ComponentTest, LocalizeSucceedsOnceTheEntropyFallsBelowTheThreshold) {
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event));
   EXPECT_EQ(event.instance, id);
-  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  EXPECT_EQ(event.end, ActivityEnd::kSucceeded);
   EXPECT_FALSE(event.exception);
   EXPECT_LT(event.estimate.tracks[0].entropy, 2.45);
   // Exec at cycle 6 saw entropy 2.3 and yielded stop; the stop codel ran at cycle 8, and the
@@ -32,7 +32,7 @@ TEST_F(ComponentTest, LocalizeSucceedsOnceTheEntropyFallsBelowTheThreshold) {
   // No joint was commanded or measured: the zero command names none.
   EXPECT_EQ(component->commandPort().front().joints.count, 0u);
   ASSERT_TRUE(component->statePort().fetch());
-  EXPECT_EQ(component->statePort().front().codel, CodelState::ether);
+  EXPECT_EQ(component->statePort().front().codel, CodelState::kEther);
 }
 
 TEST_F(ComponentTest, WithSeveralTracksLocalizeSucceedsOnlyOnceEveryTrackIsCertain) {
@@ -44,7 +44,7 @@ TEST_F(ComponentTest, WithSeveralTracksLocalizeSucceedsOnlyOnceEveryTrackIsCerta
   localize(2.45);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event));
-  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  EXPECT_EQ(event.end, ActivityEnd::kSucceeded);
   ASSERT_EQ(event.estimate.track_count, 2u);
   EXPECT_EQ(event.estimate.tracks[0].id, kSingleTrackId);
   EXPECT_EQ(event.estimate.tracks[1].id, kSingleTrackId + 1);
@@ -61,8 +61,8 @@ TEST_F(ComponentTest, LocalizeDoesNotSucceedWhileATrackIsUninitialised) {
   localize(2.45, 1.0);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event));
-  EXPECT_EQ(event.end, ActivityEnd::failed);
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_timeout);
+  EXPECT_EQ(event.end, ActivityEnd::kFailed);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kTimeout);
   EXPECT_LT(event.estimate.tracks[0].entropy, 2.45 - 1.0) << "the first track alone was certain long before";
 }
 
@@ -81,7 +81,7 @@ TEST_F(ComponentTest, WhileLocalizingTheCommandPortCarriesTheControllerOutput) {
   EXPECT_GT(cmd.header.audio_arrival_ns, 0);
   ASSERT_TRUE(component->statePort().fetch());
   const StatePort& s = component->statePort().front();
-  EXPECT_EQ(s.codel, CodelState::exec);
+  EXPECT_EQ(s.codel, CodelState::kExec);
   EXPECT_EQ(s.task_count, 2u);
   EXPECT_STREQ(s.tasks[0].name, "filter");
   EXPECT_STREQ(s.tasks[1].name, "control");
@@ -142,8 +142,8 @@ TEST_F(ComponentTest, StoppingTheAudioRaisesNoAudio) {
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 30));
   EXPECT_EQ(event.instance, id);
-  EXPECT_EQ(event.end, ActivityEnd::failed);
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_no_audio);
+  EXPECT_EQ(event.end, ActivityEnd::kFailed);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kNoAudio);
   EXPECT_NE(std::string(event.exception.detail).find("limit 0.500 s"), std::string::npos) << event.exception.detail;
   // Raised within one control period after the 0.5 s: 4 x 50 ms cycles fed, then silence.
   EXPECT_LE(cycles, 4 + 10 + 2 + 1);
@@ -154,7 +154,7 @@ TEST_F(ComponentTest, NoAudioAtAllAlsoRaisesNoAudio) {
   localize(0.1);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 30));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_no_audio);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kNoAudio);
 }
 
 TEST_F(ComponentTest, ASampleGapRaisesAudioGap) {
@@ -164,7 +164,7 @@ TEST_F(ComponentTest, ASampleGapRaisesAudioGap) {
   gap_next = true;
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_audio_gap);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kAudioGap);
   EXPECT_NE(std::string(event.exception.detail).find("10 samples lost"), std::string::npos) << event.exception.detail;
 }
 
@@ -176,7 +176,7 @@ TEST_F(ComponentTest, AGapBeforeTheGoalDoesNotFailIt) {
   localize(2.7);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event));
-  EXPECT_EQ(event.end, ActivityEnd::succeeded);
+  EXPECT_EQ(event.end, ActivityEnd::kSucceeded);
 }
 
 TEST_F(ComponentTest, AnUnknownHeadPoseRaisesNoTf) {
@@ -184,7 +184,7 @@ TEST_F(ComponentTest, AnUnknownHeadPoseRaisesNoTf) {
   localize(0.1);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_no_tf);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kNoTf);
   EXPECT_NE(std::string(event.exception.detail).find("no odom -> head pose"), std::string::npos);
   EXPECT_TRUE(script.heads.empty());  // no filter step without the head pose
 }
@@ -196,7 +196,7 @@ TEST_F(ComponentTest, ANeckFaultRaisesNeckFault) {
   component->setJoints(neckJoint(0.3), true, "EMCY 0x8611 following error");
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_neck_fault);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kNeckFault);
   EXPECT_STREQ(event.exception.detail, "neck drive fault: EMCY 0x8611 following error");
   EXPECT_EQ(script.last_neck_angle, 0.0);  // no control step ran with the faulty neck
 }
@@ -206,7 +206,7 @@ TEST_F(ComponentTest, TheGoalTimeoutRaisesTimeout) {
   localize(0.1, 0.3);
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 20));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_timeout);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kTimeout);
 }
 
 TEST_F(ComponentTest, BadGoalsAreRefusedWithAReason) {
@@ -234,11 +234,11 @@ TEST_F(ComponentTest, ASecondGoalPreemptsTheFirst) {
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 4));
   EXPECT_EQ(event.instance, first);
-  EXPECT_EQ(event.end, ActivityEnd::interrupted);
+  EXPECT_EQ(event.end, ActivityEnd::kInterrupted);
   for (int i = 0; i < 4; ++i) cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().activity_instance, second);
-  EXPECT_EQ(component->statePort().front().codel, CodelState::exec);
+  EXPECT_EQ(component->statePort().front().codel, CodelState::kExec);
   EXPECT_EQ(script.strategy, "rotation");  // the goal's strategy became the current one
   EXPECT_STREQ(component->attributes().strategy, "rotation");
 }
@@ -249,7 +249,7 @@ TEST_F(ComponentTest, TwoGoalsBeforeAStepEndTheFirstAsInterrupted) {
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 2));
   EXPECT_EQ(event.instance, first);
-  EXPECT_EQ(event.end, ActivityEnd::interrupted);
+  EXPECT_EQ(event.end, ActivityEnd::kInterrupted);
   cycle();
   ASSERT_TRUE(component->statePort().fetch());
   EXPECT_EQ(component->statePort().front().activity_instance, second);
@@ -264,7 +264,7 @@ TEST_F(ComponentTest, CancelInterruptsAndStopsTheMotion) {
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 4));
   EXPECT_EQ(event.instance, id);
-  EXPECT_EQ(event.end, ActivityEnd::interrupted);
+  EXPECT_EQ(event.end, ActivityEnd::kInterrupted);
   ASSERT_TRUE(component->commandPort().fetch());
   EXPECT_FALSE(component->commandPort().front().moving);
   EXPECT_EQ(component->commandPort().front().base_vx, 0.0);
@@ -294,7 +294,7 @@ TEST_F(ComponentTest, AttributesAreValidatedThenReachTheTasks) {
   audio = false;
   ActivityEvent event;
   ASSERT_TRUE(runUntilEvent(event, 10));
-  EXPECT_EQ(event.exception.code, ExceptionCode::e_no_audio);
+  EXPECT_EQ(event.exception.code, ExceptionCode::kNoAudio);
   EXPECT_NE(std::string(event.exception.detail).find("limit 0.200 s"), std::string::npos);
 }
 

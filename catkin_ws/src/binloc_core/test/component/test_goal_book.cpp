@@ -21,15 +21,15 @@ TEST(GoalBook, ANewerGoalInterruptsTheRunningOneAndItsResultSaysSo) {
   book.accept(2, "second");
   std::string handle;
   GoalOutcome outcome;
-  ASSERT_TRUE(book.finish(ended(1, ActivityEnd::interrupted), handle, outcome));
+  ASSERT_TRUE(book.finish(ended(1, ActivityEnd::kInterrupted), handle, outcome));
   EXPECT_EQ(handle, "first");
-  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::canceled);
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::kCanceled);
   EXPECT_EQ(outcome.text, "interrupted by goal 2");
   EXPECT_EQ(outcome.detail, "interrupted by goal 2");
   EXPECT_EQ(book.find(1), nullptr);
   ASSERT_NE(book.find(2), nullptr);
   EXPECT_EQ(*book.find(2), "second");
-  EXPECT_FALSE(book.finish(ended(1, ActivityEnd::interrupted), handle, outcome)) << "reported twice";
+  EXPECT_FALSE(book.finish(ended(1, ActivityEnd::kInterrupted), handle, outcome)) << "reported twice";
 }
 
 TEST(GoalBook, ACancelMarksOnlyTheInstancesOfThatHandle) {
@@ -39,7 +39,7 @@ TEST(GoalBook, ACancelMarksOnlyTheInstancesOfThatHandle) {
   EXPECT_EQ(book.cancel("a"), std::vector<std::uint32_t>{3});
   std::string handle;
   GoalOutcome outcome;
-  ASSERT_TRUE(book.finish(ended(3, ActivityEnd::interrupted), handle, outcome));
+  ASSERT_TRUE(book.finish(ended(3, ActivityEnd::kInterrupted), handle, outcome));
   EXPECT_EQ(outcome.text, "cancelled");
 }
 
@@ -49,7 +49,7 @@ TEST(GoalBook, StopInterruptsEveryBookedGoal) {
   book.stopAll();
   std::string handle;
   GoalOutcome outcome;
-  ASSERT_TRUE(book.finish(ended(4, ActivityEnd::interrupted), handle, outcome));
+  ASSERT_TRUE(book.finish(ended(4, ActivityEnd::kInterrupted), handle, outcome));
   EXPECT_EQ(outcome.text, "interrupted by Stop");
 }
 
@@ -57,21 +57,21 @@ TEST(GoalBook, SuccessAndFailureAreReportedWithTheExceptionAndUnknownInstancesAr
   Book book;
   book.accept(5, "a");
   book.accept(6, "b");
-  ActivityEvent failed = ended(5, ActivityEnd::failed);
-  failed.exception.raise(ExceptionCode::e_no_audio, "no audio for 0.6 s");
+  ActivityEvent failed = ended(5, ActivityEnd::kFailed);
+  failed.exception.raise(ExceptionCode::kNoAudio, "no audio for 0.6 s");
   std::string handle;
   GoalOutcome outcome;
   ASSERT_TRUE(book.finish(failed, handle, outcome));
-  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::aborted);
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::kAborted);
   EXPECT_EQ(outcome.text, "e_no_audio: no audio for 0.6 s");
   EXPECT_EQ(outcome.detail, "no audio for 0.6 s");
-  ASSERT_TRUE(book.finish(ended(6, ActivityEnd::succeeded), handle, outcome));
+  ASSERT_TRUE(book.finish(ended(6, ActivityEnd::kSucceeded), handle, outcome));
   EXPECT_EQ(handle, "b");
-  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::succeeded);
+  EXPECT_EQ(outcome.verdict, GoalOutcome::Verdict::kSucceeded);
   EXPECT_EQ(outcome.text, "entropy below the goal's threshold");
-  EXPECT_FALSE(book.finish(ended(7, ActivityEnd::succeeded), handle, outcome));
+  EXPECT_FALSE(book.finish(ended(7, ActivityEnd::kSucceeded), handle, outcome));
 }
 
 TEST(GoalBook, AnInterruptionWithoutAKnownCauseSaysInterrupted) {
-  EXPECT_EQ(goalOutcome(ended(8, ActivityEnd::interrupted), "").text, "interrupted");
+  EXPECT_EQ(goalOutcome(ended(8, ActivityEnd::kInterrupted), "").text, "interrupted");
 }

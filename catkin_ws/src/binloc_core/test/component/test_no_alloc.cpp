@@ -58,7 +58,7 @@ class NoAllocation : public ::testing::Test {
     for (int i = 0; i < 40; ++i) cycle();
     ASSERT_TRUE(component_->posteriorPort().front().tracks[0].initialised)
         << "the filter never initialised: test is void";
-    ASSERT_EQ(component_->statePort().front().codel, CodelState::exec);
+    ASSERT_EQ(component_->statePort().front().codel, CodelState::kExec);
   }
 
   // Selects another strategy outside the counted span (the service validates with strings;

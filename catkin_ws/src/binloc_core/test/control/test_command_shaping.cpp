@@ -30,7 +30,7 @@ Pose2 advance(const Pose2& head, const HeadVelocity& v, double dt) {
 TEST(CommandShaping, AscentIsFullSpeedAlongTheScaledGradient) {
   MotionLimits lim;
   const Eigen::Vector3d g(2.0, -1.0, 0.5);
-  const HeadVelocity v = ascentVelocity(g, lim, BaseKind::Holonomic, 0.0);
+  const HeadVelocity v = ascentVelocity(g, lim, BaseKind::kHolonomic, 0.0);
   // On the ellipsoid boundary...
   const double e = std::pow(v.linear.norm() / lim.max_linear_speed, 2) + std::pow(v.yaw_rate / lim.max_yaw_rate, 2);
   EXPECT_NEAR(e, 1.0, 1e-12);
@@ -48,17 +48,17 @@ TEST(CommandShaping, AscentIsFullSpeedAlongTheScaledGradient) {
     const Eigen::Vector3d other(w(0) * lim.max_linear_speed, w(1) * lim.max_linear_speed, w(2) * lim.max_yaw_rate);
     EXPECT_LT(g.dot(other), g.dot(vv));
   }
-  EXPECT_EQ(ascentVelocity(Eigen::Vector3d::Zero(), lim, BaseKind::Holonomic, 0.0).linear.norm(), 0.0);
+  EXPECT_EQ(ascentVelocity(Eigen::Vector3d::Zero(), lim, BaseKind::kHolonomic, 0.0).linear.norm(), 0.0);
 }
 
 TEST(CommandShaping, DifferentialBaseTranslatesOnlyAlongItsAxis) {
   MotionLimits lim;
   const JointSpec neck;
   const double q = 0.7;  // neck turned left: the base's x axis points to -q in the head frame
-  const HeadVelocity v = ascentVelocity({0.0, 1.0, 0.0}, lim, BaseKind::Differential, q);
+  const HeadVelocity v = ascentVelocity({0.0, 1.0, 0.0}, lim, BaseKind::kDifferential, q);
   const Eigen::Vector2d base_x(std::cos(q), -std::sin(q));
   EXPECT_NEAR(std::abs(v.linear.normalized().dot(base_x)), 1.0, 1e-12);
-  const BaseAndNeck cmd = splitRotation(v, q, neck, lim, BaseKind::Differential, 0.1);
+  const BaseAndNeck cmd = splitRotation(v, q, neck, lim, BaseKind::kDifferential, 0.1);
   EXPECT_EQ(cmd.base_vy, 0.0);
   EXPECT_NEAR(cmd.base_vx, v.linear.dot(base_x), 1e-12);
 }
@@ -133,7 +133,7 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   v.linear = {0.1, -0.2};
   v.yaw_rate = 0.5;
   for (double q : {-1.0, 0.0, 0.4}) {
-    const HeadVelocity back = headVelocityOf(splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt), q);
+    const HeadVelocity back = headVelocityOf(splitRotation(v, q, neck, lim, BaseKind::kHolonomic, dt), q);
     EXPECT_NEAR((back.linear - v.linear).norm(), 0.0, 1e-12);
     EXPECT_NEAR(back.yaw_rate, v.yaw_rate, 1e-12);
   }
@@ -145,7 +145,7 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   v.yaw_rate = 0.7;
   BaseAndNeck cmd;
   for (int k = 0; k < 300; ++k) {
-    cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
+    cmd = splitRotation(v, q, neck, lim, BaseKind::kHolonomic, dt);
     EXPECT_LE(std::abs(cmd.neck_velocity), neck.max_speed + 1e-12);
     EXPECT_LE(std::abs(cmd.base_wz), lim.max_base_yaw_rate + 1e-12);
     q += cmd.neck_velocity * dt;
@@ -158,7 +158,7 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   // Faster than the base can turn: the neck makes up the rest until it reaches its limit.
   v.yaw_rate = 1.0;
   for (int k = 0; k < 300; ++k) {
-    cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
+    cmd = splitRotation(v, q, neck, lim, BaseKind::kHolonomic, dt);
     q += cmd.neck_velocity * dt;
     EXPECT_LE(q, neck.max + 1e-12);
   }
@@ -166,6 +166,6 @@ TEST(CommandShaping, SplitKeepsTheHeadMotionAndTheNeckInItsLimits) {
   // A head rate beyond base + neck capacity at the joint limit: the neck stops at the limit.
   v.yaw_rate = 5.0;
   q = neck.max - 0.01;
-  cmd = splitRotation(v, q, neck, lim, BaseKind::Holonomic, dt);
+  cmd = splitRotation(v, q, neck, lim, BaseKind::kHolonomic, dt);
   EXPECT_LE(q + cmd.neck_velocity * dt, neck.max + 1e-12);
 }

@@ -71,9 +71,9 @@ TEST(Controller, StrategiesByName) {
   }
   Controller c(paramsFor("rotation"), ItdModel());
   EXPECT_THROW(c.setStrategy("spin"), std::invalid_argument);
-  EXPECT_EQ(c.strategy(), Strategy::Rotation);  // unchanged by the failed switch
+  EXPECT_EQ(c.strategy(), Strategy::kRotation);  // unchanged by the failed switch
   c.setStrategy("circular");
-  EXPECT_EQ(c.strategy(), Strategy::Circular);
+  EXPECT_EQ(c.strategy(), Strategy::kCircular);
   EXPECT_THROW((Controller{paramsFor("nope"), ItdModel()}), std::invalid_argument);
 }
 
@@ -119,8 +119,8 @@ TEST(Controller, PanTiltHeadTurnsWithItsYawJointAndHoldsTheTilt) {
   const Mixture m = {hyp({1.5, 0.8}, 0.6), hyp({-1.4, 0.9}, 0.4)};
   for (const char* strategy : {"rotation", "circular", "info_gradient", "info_horizon"}) {
     ControllerParams pan_tilt = paramsFor(strategy);
-    pan_tilt.joints = {JointSpec{"tilt", JointAxis::Pitch, -0.5, 0.5, 1.0},
-                       JointSpec{"pan", JointAxis::Yaw, -2.0, 2.0, 1.0}};
+    pan_tilt.joints = {JointSpec{"tilt", JointAxis::kPitch, -0.5, 0.5, 1.0},
+                       JointSpec{"pan", JointAxis::kYaw, -2.0, 2.0, 1.0}};
     ASSERT_EQ(pan_tilt.validate(), "");
     Controller one(paramsFor(strategy), ItdModel()), two(pan_tilt, ItdModel());
     double q = 0.2;

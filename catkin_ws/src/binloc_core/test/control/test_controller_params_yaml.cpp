@@ -14,19 +14,19 @@ TEST(ControllerParamsYaml, ReadsNestedSectionsAndKeepsDefaults) {
       "joints: [{name: tilt, axis: pitch, min: -0.3, max: 0.6}, {name: pan, max_speed: 2.0}]\n");
   const ControllerParams p = controllerParamsFromYaml(n);
   EXPECT_EQ(p.strategy, "info_horizon");
-  EXPECT_EQ(p.base, BaseKind::Differential);
+  EXPECT_EQ(p.base, BaseKind::kDifferential);
   EXPECT_EQ(p.horizon_steps, 8);
   EXPECT_DOUBLE_EQ(p.limits.max_linear_speed, 0.2);
   EXPECT_DOUBLE_EQ(p.period, ControllerParams{}.period);  // absent: default
   // The joints list replaces the default head; absent keys take JointSpec's defaults.
   ASSERT_EQ(p.joints.size(), 2u);
   EXPECT_EQ(p.joints[0].name, "tilt");
-  EXPECT_EQ(p.joints[0].axis, JointAxis::Pitch);
+  EXPECT_EQ(p.joints[0].axis, JointAxis::kPitch);
   EXPECT_DOUBLE_EQ(p.joints[0].min, -0.3);
   EXPECT_DOUBLE_EQ(p.joints[0].max, 0.6);
   EXPECT_DOUBLE_EQ(p.joints[0].max_speed, JointSpec{}.max_speed);
   EXPECT_EQ(p.joints[1].name, "pan");
-  EXPECT_EQ(p.joints[1].axis, JointAxis::Yaw);
+  EXPECT_EQ(p.joints[1].axis, JointAxis::kYaw);
   EXPECT_DOUBLE_EQ(p.joints[1].min, JointSpec{}.min);
   EXPECT_DOUBLE_EQ(p.joints[1].max_speed, 2.0);
   EXPECT_EQ(controllerParamsFromYaml(YAML::Load("{}")).joints[0].name, "neck_joint");

@@ -23,11 +23,11 @@ double otherValue(const Param<S>& p, const S& d) {
   const double v = p.get(d);
   const Bounds& b = p.bounds;
   switch (p.kind) {
-    case ParamKind::boolean:
+    case ParamKind::kBoolean:
       return v == 0.0 ? 1.0 : 0.0;
-    case ParamKind::choice:
+    case ParamKind::kChoice:
       return v == 0.0 ? 1.0 : 0.0;
-    case ParamKind::integer:
+    case ParamKind::kInteger:
       if (b.contains(v + 1.0)) return v + 1.0;
       return v - 1.0;
     default:
@@ -43,8 +43,8 @@ double otherValue(const Param<S>& p, const S& d) {
 
 template <class S>
 std::string yamlValue(const Param<S>& p, double x) {
-  if (p.kind == ParamKind::boolean) return x != 0.0 ? "true" : "false";
-  if (p.kind == ParamKind::choice) return p.choices.at(static_cast<std::size_t>(x));
+  if (p.kind == ParamKind::kBoolean) return x != 0.0 ? "true" : "false";
+  if (p.kind == ParamKind::kChoice) return p.choices.at(static_cast<std::size_t>(x));
   std::ostringstream s;
   s.precision(17);
   s << x;
@@ -79,12 +79,12 @@ void expectEveryKeyReadIntoItsOwnMember(const std::string& strategy_like) {
   const S defaults;
   ASSERT_EQ(S::table().validate(defaults), "");
   for (const Param<S>& p : S::table().params()) {
-    const bool text = p.kind == ParamKind::text;
+    const bool text = p.kind == ParamKind::kText;
     const double x = text ? 0.0 : otherValue(p, defaults);
     S s;
     ASSERT_NO_THROW(readParams(withKey(p.name, text ? strategy_like : yamlValue(p, x)), S::table(), s)) << p.name;
     for (const Param<S>& q : S::table().params()) {
-      if (q.kind == ParamKind::text) {
+      if (q.kind == ParamKind::kText) {
         EXPECT_EQ(q.get_text(s), &q == &p ? strategy_like : q.get_text(defaults)) << p.name << " -> " << q.name;
       } else {
         EXPECT_EQ(q.get(s), &q == &p ? x : q.get(defaults)) << p.name << " -> " << q.name;
@@ -99,10 +99,10 @@ void expectBadValuesRefusedWithKeyBoundsAndUnit() {
   const ParamTable<S>& t = S::table();
   for (const Param<S>& p : t.params()) {
     const std::string key = t.qualified(p.name);
-    const std::string wrong = p.kind == ParamKind::text ? "{a: 1}" : "not_a_value";
+    const std::string wrong = p.kind == ParamKind::kText ? "{a: 1}" : "not_a_value";
     const std::string bad_type = refusal<S>(withKey(p.name, wrong));
     EXPECT_NE(bad_type.find("'" + key + "'"), std::string::npos) << bad_type;
-    if (p.kind != ParamKind::real && p.kind != ParamKind::integer) continue;
+    if (p.kind != ParamKind::kReal && p.kind != ParamKind::kInteger) continue;
     EXPECT_NE(bad_type.find(p.bounds.text(p.unit)), std::string::npos) << bad_type;
     if (!std::isfinite(p.bounds.lo)) continue;
     const double outside = p.bounds.lo_open ? p.bounds.lo : p.bounds.lo - 1.0;

@@ -36,9 +36,9 @@ TEST_P(WavRoundTrip, KeepsSamplesWithinQuantisation) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, WavRoundTrip,
-                         ::testing::Values(std::make_pair(WavFormat::Int16, 1.0 / 32768),
-                                           std::make_pair(WavFormat::Int32, 1e-7),
-                                           std::make_pair(WavFormat::Float32, 0.0)));
+                         ::testing::Values(std::make_pair(WavFormat::kInt16, 1.0 / 32768),
+                                           std::make_pair(WavFormat::kInt32, 1e-7),
+                                           std::make_pair(WavFormat::kFloat32, 0.0)));
 
 void expectErrorContaining(const std::string& path, const std::string& what) {
   try {
@@ -66,7 +66,7 @@ TEST(ReadWav, EmptyWavIsAnError) {
   AudioBuffer empty;
   empty.sample_rate = 8000;
   empty.channels = 2;
-  writeWav(path, empty, WavFormat::Int16);
+  writeWav(path, empty, WavFormat::kInt16);
   expectErrorContaining(path, "no samples");
   std::remove(path.c_str());
 }

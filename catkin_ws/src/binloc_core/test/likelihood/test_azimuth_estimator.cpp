@@ -183,7 +183,7 @@ TEST(AzimuthEstimator, MatchesBruteForceConcentratedLikelihood) {
 // independent, so the statistic is exactly Gamma(K, 1) with K = bins x frames.
 TEST(AzimuthEstimator, NullLawIsGammaKForIndependentBins) {
   LikelihoodParams p;
-  p.window = StftWindow::Rectangular;
+  p.window = StftWindow::kRectangular;
   p.interaural_alignment = false;
   p.frame_length = 1024;
   p.hop = p.frame_length;

@@ -46,7 +46,7 @@ TEST(BinlocAzimuthCli, LocalisesARenderedRecording) {
   const Eigen::Vector2d p(1.5 * std::cos(deg2rad(40)), 1.5 * std::sin(deg2rad(40)));
   ren.render(p, p, audio.samples.data(), 22050);
   const std::string wav = kDir + "rendered.wav", csv = kDir + "rendered.csv";
-  writeWav(wav, resample(audio, 48000.0), WavFormat::Int16);
+  writeWav(wav, resample(audio, 48000.0), WavFormat::kInt16);
 
   const CliRun run = runCli("--wav " + wav + " --out " + csv);
   ASSERT_EQ(run.status, 0) << run.output;

@@ -161,7 +161,7 @@ TEST(FrontEnds, TheComponentTheReplayAndTheSimulatorsChainGiveTheSamePosteriorEv
     ASSERT_EQ(port.track_count, 1u);  // the filter's one source
     const TrackValue& robot = port.tracks[0];
     replay.addAudio(&audio[2 * kWindow * k], kWindow);
-    ASSERT_EQ(replay.process(rows), 1u) << "window " << k;
+    ASSERT_EQ(replay.process(&rows), 1u) << "window " << k;
     const double t = (k + 0.5) * chain.windowPeriod();
     chain.step(&audio[2 * kWindow * k], t, head(t));
 

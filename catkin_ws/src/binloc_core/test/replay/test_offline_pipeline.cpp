@@ -26,7 +26,7 @@ std::vector<EstimateRow> runAtOnce(const binloc::testing::Recording& rec) {
   for (size_t i = 0; i < rec.trajectory.size(); ++i) pipeline.addPose(rec.trajectory.time(i), rec.trajectory.pose(i));
   pipeline.addAudio(rec.audio.samples.data(), rec.audio.frames());
   std::vector<EstimateRow> rows;
-  pipeline.process(rows);
+  pipeline.process(&rows);
   return rows;
 }
 
@@ -67,12 +67,12 @@ TEST(OfflinePipeline, StreamingInChunksEqualsAllAtOnce) {
     const size_t n = std::min(chunk(rng), rec.audio.frames() - frame);
     pipeline.addAudio(rec.audio.samples.data() + 2 * frame, n);
     frame += n;
-    pipeline.process(rows);
+    pipeline.process(&rows);
   }
   EXPECT_LT(rows.size(), reference.size());  // the last windows wait for their poses
   EXPECT_GT(pipeline.pendingWindows(), 0u);
   for (; pose < rec.trajectory.size(); ++pose) pipeline.addPose(rec.trajectory.time(pose), rec.trajectory.pose(pose));
-  pipeline.process(rows);
+  pipeline.process(&rows);
   EXPECT_EQ(pipeline.pendingWindows(), 0u);
   ASSERT_EQ(rows.size(), reference.size());
   for (size_t k = 0; k < rows.size(); ++k) {

@@ -61,7 +61,7 @@ struct Files {
   Files() {
     const auto rec =
         binloc::testing::renderRecording(kSource, binloc::testing::turningHead(deg2rad(30.0)), duration, 31);
-    writeWav(wav, resample(rec.audio, 48000.0), WavFormat::Int16);
+    writeWav(wav, resample(rec.audio, 48000.0), WavFormat::kInt16);
     rows = rowsOf(rec.trajectory);
     writeTrajectory(trajectory, rows);
   }
@@ -110,7 +110,7 @@ TEST(ReplayCli, EmptyFieldsBeforeInitialisation) {
   AudioBuffer audio = readWav(files().wav);
   std::fill(audio.samples.begin(), audio.samples.begin() + 2 * 24000, 0.0f);
   const std::string wav = kDir + "replay_silent_start.wav", out = kDir + "replay_est_silent.csv";
-  writeWav(wav, audio, WavFormat::Float32);
+  writeWav(wav, audio, WavFormat::kFloat32);
   const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   std::ifstream in(out);
@@ -132,7 +132,7 @@ TEST(ReplayCli, SkipsBadNumbersAndSaysSo) {
   audio.samples[2 * (20 * w) + 1] = -std::numeric_limits<float>::infinity();
   std::fill(audio.samples.begin() + 2 * 30 * w, audio.samples.begin() + 2 * 33 * w, 0.0f);
   const std::string wav = kDir + "replay_bad_numbers.wav", out = kDir + "replay_est_bad_numbers.csv";
-  writeWav(wav, audio, WavFormat::Float32);
+  writeWav(wav, audio, WavFormat::kFloat32);
   ASSERT_TRUE(std::isnan(readWav(wav).samples[2 * (5 * w + 100)]));  // the file holds the NaN
   const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;

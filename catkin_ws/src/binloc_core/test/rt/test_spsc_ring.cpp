@@ -15,14 +15,14 @@ TEST(SpscRing, FifoOrderAndBoundedCapacity) {
   EXPECT_TRUE(ring.tryPush(3));
   EXPECT_FALSE(ring.tryPush(4));  // full: refused, nothing overwritten
   int v = 0;
-  EXPECT_TRUE(ring.tryPop(v));
+  EXPECT_TRUE(ring.tryPop(&v));
   EXPECT_EQ(v, 1);
   EXPECT_TRUE(ring.tryPush(4));
   for (int expected : {2, 3, 4}) {
-    ASSERT_TRUE(ring.tryPop(v));
+    ASSERT_TRUE(ring.tryPop(&v));
     EXPECT_EQ(v, expected);
   }
-  EXPECT_FALSE(ring.tryPop(v));
+  EXPECT_FALSE(ring.tryPop(&v));
   EXPECT_EQ(ring.front(), nullptr);
 }
 
@@ -44,9 +44,9 @@ TEST(SpscRing, ASlotFilledInPlaceIsInvisibleUntilCommitted) {
     ASSERT_TRUE(ring.tryPush(2 * round + 1));
     EXPECT_EQ(ring.beginPush(), nullptr);  // full
     int v = -1;
-    ASSERT_TRUE(ring.tryPop(v));
+    ASSERT_TRUE(ring.tryPop(&v));
     EXPECT_EQ(v, 2 * round);
-    ASSERT_TRUE(ring.tryPop(v));
+    ASSERT_TRUE(ring.tryPop(&v));
     EXPECT_EQ(v, 2 * round + 1);
   }
 }
@@ -61,7 +61,7 @@ TEST(SpscRing, TwoThreadsPassEveryValueInOrder) {
   });
   long expected = 0, v = 0;
   while (expected < kCount) {
-    if (ring.tryPop(v)) {
+    if (ring.tryPop(&v)) {
       ASSERT_EQ(v, expected);
       ++expected;
     }

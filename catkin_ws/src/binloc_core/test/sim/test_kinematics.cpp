@@ -31,7 +31,7 @@ TEST(JointDrives, FirstOrderResponseWithinLimits) {
 TEST(JointDrives, EachJointFollowsItsOwnCommandByName) {
   // Pan-tilt: the tilt starts at 0.2 and is commanded nothing (holds), the pan follows its
   // velocity; commands for joints the head does not have are ignored.
-  const std::vector<JointSpec> pan_tilt{{"pan", JointAxis::Yaw, -2, 2, 1}, {"tilt", JointAxis::Pitch, -0.5, 0.5, 1}};
+  const std::vector<JointSpec> pan_tilt{{"pan", JointAxis::kYaw, -2, 2, 1}, {"tilt", JointAxis::kPitch, -0.5, 0.5, 1}};
   JointArray initial;
   initial.add("tilt", 0.2);
   JointDrives drives(pan_tilt, initial, 0.0);

@@ -34,12 +34,12 @@ TEST(Scenario, ShippedExamplesLoad) {
   EXPECT_TRUE(paper.source.random);
   EXPECT_DOUBLE_EQ(paper.source.range_min, 1.0);
   EXPECT_DOUBLE_EQ(paper.snr_db, 20.0);
-  EXPECT_EQ(paper.signal.kind, SignalKind::BandNoise);
+  EXPECT_EQ(paper.signal.kind, SignalKind::kBandNoise);
   EXPECT_EQ(paper.likelihood.frame_length, 512u);
   EXPECT_DOUBLE_EQ(paper.controller.limits.max_linear_speed, 0.3);
   const Scenario diff = loadScenario(scenario("intermittent_differential.yaml"));
   EXPECT_TRUE(diff.kinematics.differential);
-  EXPECT_EQ(diff.controller.base, BaseKind::Differential);
+  EXPECT_EQ(diff.controller.base, BaseKind::kDifferential);
   EXPECT_DOUBLE_EQ(diff.signal.intermittency_duty, 0.75);
   EXPECT_DOUBLE_EQ(diff.filter.odometry_translation_variance, 1e-3);  // its filter section
   const Scenario fixed = loadScenario(scenario("short_front_left.yaml"));

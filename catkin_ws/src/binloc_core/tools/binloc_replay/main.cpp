@@ -128,7 +128,7 @@ int run(int argc, char** argv) {
   pipeline.addAudio(audio.samples.data(), audio.frames());
   std::vector<binloc::EstimateRow> rows;
   rows.reserve(windows);
-  pipeline.process(rows);
+  pipeline.process(&rows);
   for (const auto& row : rows) binloc::writeEstimateRow(out, row);
   out.flush();
   if (!out) throw std::runtime_error(args["--out"] + ": write failed");

@@ -100,13 +100,13 @@ TEST_F(SimBusTest, DeliversToEveryOtherNodeInOrder) {
   // b and c see a's frames in a's order; c sees b's frames too; nobody hears itself.
   can_frame f;
   int next = 0;
-  while (b->read(f, 0) == ReadStatus::kFrame) {
+  while (b->read(&f, 0) == ReadStatus::kFrame) {
     ASSERT_EQ(f.can_id, 0x181u);
     EXPECT_EQ(f.data[0] | (f.data[1] << 8), next++);
   }
   EXPECT_EQ(next, 150);
   int from_a = 0, from_b = 0;
-  while (c->read(f, 0) == ReadStatus::kFrame) {
+  while (c->read(&f, 0) == ReadStatus::kFrame) {
     if (f.can_id == 0x181) {
       EXPECT_EQ(f.data[0] | (f.data[1] << 8), from_a++);
     } else if (f.can_id == 0x281) {
@@ -116,7 +116,7 @@ TEST_F(SimBusTest, DeliversToEveryOtherNodeInOrder) {
   EXPECT_EQ(from_a, 150);
   EXPECT_EQ(from_b, 15);
   int to_a = 0;
-  while (a->read(f, 0) == ReadStatus::kFrame) ++to_a;
+  while (a->read(&f, 0) == ReadStatus::kFrame) ++to_a;
   EXPECT_EQ(to_a, 15);  // only b's frames
 }
 
@@ -124,7 +124,7 @@ TEST_F(SimBusTest, ReadTimesOutAfterTheRequestedTime) {
   auto a = client();
   can_frame f;
   const auto t0 = Clock::now();
-  EXPECT_EQ(a->read(f, 60), ReadStatus::kTimeout);
+  EXPECT_EQ(a->read(&f, 60), ReadStatus::kTimeout);
   const double waited = std::chrono::duration<double>(Clock::now() - t0).count();
   EXPECT_GE(waited, 0.055);
   EXPECT_LT(waited, 0.5);
@@ -140,7 +140,7 @@ TEST_F(SimBusTest, FiltersSelectFramesLikeTheKernel) {
   settle(5);
   can_frame f;
   std::vector<canid_t> got;
-  while (rx->read(f, 0) == ReadStatus::kFrame) got.push_back(f.can_id);
+  while (rx->read(&f, 0) == ReadStatus::kFrame) got.push_back(f.can_id);
   EXPECT_EQ(got, (std::vector<canid_t>{0x181u, 0x701u, 0x77Fu}));
   EXPECT_EQ(rx->counters().rx_filtered, 2u);
 }
@@ -153,20 +153,20 @@ TEST_F(SimBusTest, ErrorFramesDriveTheBusStateAndObeyTheMask) {
   can_frame e, f;
   ASSERT_TRUE(makeErrorFrame("warning", &e));
   EXPECT_EQ(bus_->injectErrorFrame("all", e), 2);
-  EXPECT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  EXPECT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   EXPECT_EQ(a->state(), BusState::kWarning);
   EXPECT_NE(a->lastError().find("warning"), std::string::npos);
   makeErrorFrame("passive", &e);
   bus_->injectErrorFrame("all", e);
-  EXPECT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  EXPECT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   EXPECT_EQ(a->state(), BusState::kPassive);
   makeErrorFrame("active", &e);
   bus_->injectErrorFrame("all", e);
-  EXPECT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  EXPECT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   EXPECT_EQ(a->state(), BusState::kActive);
   EXPECT_EQ(a->counters().error_frames, 3u);
   // The masked client never sees controller errors: no frame, state unchanged.
-  EXPECT_EQ(masked->read(f, 50), ReadStatus::kTimeout);
+  EXPECT_EQ(masked->read(&f, 50), ReadStatus::kTimeout);
   EXPECT_EQ(masked->state(), BusState::kActive);
   EXPECT_EQ(masked->counters().error_frames, 0u);
 }
@@ -176,9 +176,9 @@ TEST_F(SimBusTest, BusOffCutsANodeThenTheControllerRestarts) {
   ASSERT_TRUE(drive->write(dataFrame(0x705, {0x05})));  // heartbeat: the bus learns node 5
   settle(1);
   can_frame f;
-  ASSERT_EQ(master->read(f, 500), ReadStatus::kFrame);
+  ASSERT_EQ(master->read(&f, 500), ReadStatus::kFrame);
   EXPECT_EQ(bus_->busOff("master", std::chrono::milliseconds(150)), 1);
-  ASSERT_EQ(master->read(f, 500), ReadStatus::kErrorFrame);
+  ASSERT_EQ(master->read(&f, 500), ReadStatus::kErrorFrame);
   EXPECT_EQ(master->state(), BusState::kBusOff);
   EXPECT_FALSE(master->write(dataFrame(0x080, {})));
   EXPECT_NE(master->lastError().find("bus-off"), std::string::npos);
@@ -186,7 +186,7 @@ TEST_F(SimBusTest, BusOffCutsANodeThenTheControllerRestarts) {
   settle(2);
   // The restart frame arrives after the bus-off time and nothing in between.
   const auto t0 = Clock::now();
-  ASSERT_EQ(master->read(f, 1000), ReadStatus::kErrorFrame);
+  ASSERT_EQ(master->read(&f, 1000), ReadStatus::kErrorFrame);
   EXPECT_GE(std::chrono::duration<double>(Clock::now() - t0).count(), 0.1);
   EXPECT_TRUE(f.can_id & CAN_ERR_RESTARTED);
   EXPECT_EQ(master->state(), BusState::kActive);
@@ -194,7 +194,7 @@ TEST_F(SimBusTest, BusOffCutsANodeThenTheControllerRestarts) {
   EXPECT_EQ(master->counters().restarts, 1u);
   EXPECT_TRUE(master->write(dataFrame(0x080, {})));
   settle(3);
-  EXPECT_EQ(drive->read(f, 500), ReadStatus::kFrame);
+  EXPECT_EQ(drive->read(&f, 500), ReadStatus::kFrame);
   EXPECT_EQ(f.can_id, 0x080u);
 }
 
@@ -207,10 +207,10 @@ TEST_F(SimBusTest, ABusOffWithoutRestartStaysOffAndNamesTheRestartCommandUntilTh
   waitClients(1);
   bus_->busOff("all", std::chrono::milliseconds(0));
   can_frame f;
-  ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  ASSERT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   ASSERT_EQ(a->state(), BusState::kBusOff);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(a->read(f, 50), ReadStatus::kTimeout);
+  EXPECT_EQ(a->read(&f, 50), ReadStatus::kTimeout);
   EXPECT_EQ(a->state(), BusState::kBusOff);  // still off: no reopen, no pretended restart
   EXPECT_EQ(a->counters().reopens, 0u);
   EXPECT_FALSE(a->write(dataFrame(0x080, {})));
@@ -220,7 +220,7 @@ TEST_F(SimBusTest, ABusOffWithoutRestartStaysOffAndNamesTheRestartCommandUntilTh
       << a->lastError();
   std::string reply;
   ASSERT_TRUE(bus_->execute("restart all", &reply)) << reply;
-  ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  ASSERT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   EXPECT_TRUE(f.can_id & CAN_ERR_RESTARTED);
   EXPECT_EQ(a->state(), BusState::kActive);
   EXPECT_EQ(a->counters().restarts, 1u);
@@ -241,19 +241,19 @@ TEST_F(SimBusTest, BusErrorFloodsStayOutOfTheDefaultMaskAsOnAKernel) {
   can_frame e, f;
   makeErrorFrame("warning", &e);
   bus_->injectErrorFrame("all", e);
-  ASSERT_EQ(a->read(f, 500), ReadStatus::kErrorFrame);
+  ASSERT_EQ(a->read(&f, 500), ReadStatus::kErrorFrame);
   const std::string warning = a->lastError();
   for (int i = 0; i < 20; ++i) {
     bus_->injectErrorFrame("all", bus_error);
     bus_->injectErrorFrame("all", ack);
   }
-  EXPECT_EQ(a->read(f, 100), ReadStatus::kTimeout);
+  EXPECT_EQ(a->read(&f, 100), ReadStatus::kTimeout);
   EXPECT_EQ(a->counters().error_frames, 1u);  // the warning only
   EXPECT_EQ(a->lastError(), warning);         // not overwritten by the flood
   EXPECT_EQ(a->state(), BusState::kWarning);
   // A mask with PROT gets every bus error (its class is in the mask), not the ACK-only ones.
   int delivered = 0;
-  while (b->read(f, 100) == ReadStatus::kErrorFrame) ++delivered;
+  while (b->read(&f, 100) == ReadStatus::kErrorFrame) ++delivered;
   EXPECT_EQ(delivered, 20);
 }
 
@@ -263,15 +263,15 @@ TEST_F(SimBusTest, DisconnectClosesANodeWhichCanReopen) {
   settle(1);
   EXPECT_EQ(bus_->disconnect("3"), 1);
   can_frame f;
-  EXPECT_EQ(drive->read(f, 500), ReadStatus::kClosed);
+  EXPECT_EQ(drive->read(&f, 500), ReadStatus::kClosed);
   EXPECT_EQ(drive->state(), BusState::kClosed);
   EXPECT_FALSE(drive->write(dataFrame(0x703, {0x7F})));
   EXPECT_TRUE(drive->reopen());
   waitClients(2);
   EXPECT_TRUE(drive->write(dataFrame(0x703, {0x7F})));
   settle(2);
-  EXPECT_EQ(master->read(f, 0), ReadStatus::kFrame);  // the first heartbeat
-  EXPECT_EQ(master->read(f, 0), ReadStatus::kFrame);  // the one after the reconnection
+  EXPECT_EQ(master->read(&f, 0), ReadStatus::kFrame);  // the first heartbeat
+  EXPECT_EQ(master->read(&f, 0), ReadStatus::kFrame);  // the one after the reconnection
 }
 
 // Sends 1000 numbered frames from one client through `bus` and returns the numbers another
@@ -280,7 +280,7 @@ static std::vector<int> sendThrough(SimCanBus& bus, CanBus& tx, CanBus& rx) {
   std::vector<int> kept;
   can_frame f;
   auto drain = [&] {
-    while (rx.read(f, 0) == ReadStatus::kFrame) kept.push_back(f.data[0] | (f.data[1] << 8));
+    while (rx.read(&f, 0) == ReadStatus::kFrame) kept.push_back(f.data[0] | (f.data[1] << 8));
   };
   for (int i = 0; i < 1000; ++i) {
     EXPECT_TRUE(tx.write(dataFrame(0x181, {static_cast<uint8_t>(i), static_cast<uint8_t>(i >> 8)})));
@@ -321,11 +321,11 @@ TEST_F(SimBusTest, DelayHoldsFramesAndKeepsTheirOrder) {
   const auto t0 = Clock::now();
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(a->write(dataFrame(0x181, {static_cast<uint8_t>(i)})));
   can_frame f;
-  ASSERT_EQ(b->read(f, 1000), ReadStatus::kFrame);
+  ASSERT_EQ(b->read(&f, 1000), ReadStatus::kFrame);
   EXPECT_GE(std::chrono::duration<double>(Clock::now() - t0).count(), 0.075);
   EXPECT_EQ(f.data[0], 0);
   for (int i = 1; i < 5; ++i) {
-    ASSERT_EQ(b->read(f, 1000), ReadStatus::kFrame);
+    ASSERT_EQ(b->read(&f, 1000), ReadStatus::kFrame);
     EXPECT_EQ(f.data[0], i);
   }
 }
@@ -406,7 +406,7 @@ TEST_F(SimBusTest, TraceIsReadByCanUtils) {
     ASSERT_TRUE(a->write(dataFrame(0x601, {0x40, 0x00, 0x10, 0x00, 0, 0, 0, 0})));
     ASSERT_TRUE(b->write(dataFrame(0x581, {0x43, 0x00, 0x10, 0x00, 0x92, 0x01, 0x02, 0x00})));
     can_frame f;
-    ASSERT_EQ(a->read(f, 500), ReadStatus::kFrame);
+    ASSERT_EQ(a->read(&f, 500), ReadStatus::kFrame);
   }
   std::ifstream in(trace);
   std::string l1, l2;

@@ -82,23 +82,23 @@ TEST(CanCli, BusAndDriveServeAndObeyStdin) {
   // Wait for the drive's power-on boot-up, then reset it and read its device type by SDO.
   bool booted = false;
   for (int i = 0; i < 100 && !booted; ++i) {
-    booted = client->read(f, 20) == can::ReadStatus::kFrame && f.can_id == 0x703 && f.data[0] == 0;
+    booted = client->read(&f, 20) == can::ReadStatus::kFrame && f.can_id == 0x703 && f.data[0] == 0;
   }
   ASSERT_TRUE(booted);
   ASSERT_TRUE(client->write(canopen::makeNmt(canopen::NmtCommand::kResetCommunication, 3)));
-  ASSERT_EQ(client->read(f, 1000), can::ReadStatus::kFrame);
+  ASSERT_EQ(client->read(&f, 1000), can::ReadStatus::kFrame);
   EXPECT_EQ(f.can_id, 0x703u);
   canopen::SdoClient sdo(3, canopen::SdoClient::Options{0.2, 2}, [&](const can_frame& x) { return client->write(x); });
   ASSERT_TRUE(sdo.upload(0x1000, 0, 0.0));
   for (int i = 0; i < 100 && sdo.busy(); ++i) {
-    if (client->read(f, 10) == can::ReadStatus::kFrame) sdo.onFrame(f, 0.0);
+    if (client->read(&f, 10) == can::ReadStatus::kFrame) sdo.onFrame(f, 0.0);
   }
   ASSERT_TRUE(sdo.done() && sdo.result().ok) << sdo.result().error;
   EXPECT_EQ(canopen::getLe(sdo.result().data.data(), 4), 0x00020192u);
   // A fault command on the bus's stdin reaches this node as an error frame.
   bus.say("error warning master");
   bool warned = false;
-  for (int i = 0; i < 100 && !warned; ++i) warned = client->read(f, 10) == can::ReadStatus::kErrorFrame;
+  for (int i = 0; i < 100 && !warned; ++i) warned = client->read(&f, 10) == can::ReadStatus::kErrorFrame;
   EXPECT_TRUE(warned);
   EXPECT_EQ(client->state(), can::BusState::kWarning);
 }

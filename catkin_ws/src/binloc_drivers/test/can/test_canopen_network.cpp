@@ -59,14 +59,14 @@ TEST(CanopenNetwork, OneSyncPerPeriodWhateverTheNumberOfDrives) {
     const std::unique_ptr<CanBus> sniffer = CanBus::open(r.network_config_.bus_url);
     r.run(0.05);  // connected before counting
     can_frame f;
-    while (sniffer->read(f, 0) != ReadStatus::kTimeout) {
+    while (sniffer->read(&f, 0) != ReadStatus::kTimeout) {
     }
     const uint64_t network_before = r.network_->syncCount();
     int syncs = 0, rpdo1[4] = {0, 0, 0, 0};
     const int periods = 50;
     for (int k = 0; k < periods; ++k) {
       r.cycle();
-      while (sniffer->read(f, 0) == ReadStatus::kFrame) {
+      while (sniffer->read(&f, 0) == ReadStatus::kFrame) {
         if (isSync(f)) ++syncs;
         for (int id : nodes) rpdo1[id] += f.can_id == kCobRpdo1 + static_cast<canid_t>(id);
       }

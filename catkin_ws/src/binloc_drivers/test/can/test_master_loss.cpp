@@ -108,13 +108,13 @@ TEST(MasterLoss, ACleanShutdownDisablesTheDriveAndSetsItPreOperationalOnTheBus) 
   ASSERT_TRUE(r.enable());
   r.run(0.8, [&] { r.master()->commandVelocity(0.5, r.t_); });
   can_frame f;
-  while (sniffer->read(f, 0) != ReadStatus::kTimeout) {
+  while (sniffer->read(&f, 0) != ReadStatus::kTimeout) {
   }
   r.network_->shutdown();
   // On the bus, in this order: RPDO1 with disable voltage, the SYNC that applies it, NMT
   // enter pre-operational for node 5 (read until the NMT command, which comes last).
   std::vector<can_frame> seen;
-  while ((seen.empty() || seen.back().can_id != 0x000) && sniffer->read(f, 1000) == ReadStatus::kFrame) {
+  while ((seen.empty() || seen.back().can_id != 0x000) && sniffer->read(&f, 1000) == ReadStatus::kFrame) {
     if (f.can_id == 0x205 || f.can_id == 0x080 || f.can_id == 0x000) seen.push_back(f);
   }
   r.runDrivesOnly(0.05);

@@ -55,7 +55,7 @@ class DriveBench {
       drive_->step(t_);
       settle();
       can_frame f;
-      while (client_->read(f, 0) == ReadStatus::kFrame) {
+      while (client_->read(&f, 0) == ReadStatus::kFrame) {
         if (!sdo_->onFrame(f, t_)) received_.push_back(Rx{t_, f});
       }
       sdo_->step(t_);

@@ -33,7 +33,7 @@ struct JointArray {
 };
 
 /// Rotation axis of a joint, in its parent link: z (yaw), y (pitch), x (roll).
-enum class JointAxis { Yaw, Pitch, Roll };
+enum class JointAxis { kYaw, kPitch, kRoll };
 /// "yaw", "pitch", "roll"; throws std::invalid_argument naming the valid ones otherwise.
 JointAxis parseJointAxis(const std::string& name);
 const char* jointAxisName(JointAxis axis);
@@ -41,7 +41,7 @@ const char* jointAxisName(JointAxis axis);
 /// One joint of the head's chain, base side first.
 struct JointSpec {
   std::string name = "neck_joint";
-  JointAxis axis = JointAxis::Yaw;
+  JointAxis axis = JointAxis::kYaw;
   double min = -2.0, max = 2.0;  ///< rad, joint limits
   double max_speed = 1.0;        ///< rad/s
 };

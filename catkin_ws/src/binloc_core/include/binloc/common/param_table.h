@@ -32,7 +32,7 @@ Bounds openClosed(double lo, double hi);  ///< (lo, hi]
 Bounds closedOpen(double lo, double hi);  ///< [lo, hi)
 Bounds open(double lo, double hi);        ///< (lo, hi)
 
-enum class ParamKind : unsigned char { real, integer, boolean, choice, text };
+enum class ParamKind : unsigned char { kReal, kInteger, kBoolean, kChoice, kText };
 const char* paramKindName(ParamKind kind);  ///< "a number", "an integer", ... for messages
 
 /// One parameter of struct S. Numeric kinds (real, integer, boolean as 0/1, choice as the
@@ -40,7 +40,7 @@ const char* paramKindName(ParamKind kind);  ///< "a number", "an integer", ... f
 template <class S>
 struct Param {
   std::string name;  ///< key; dotted below a nested table
-  ParamKind kind = ParamKind::real;
+  ParamKind kind = ParamKind::kReal;
   Bounds bounds;     ///< real and integer
   std::string unit;  ///< "" for none
   std::string doc;   ///< one line
@@ -74,19 +74,19 @@ class ParamTable {
 
   template <class T>
   ParamTable& real(const char* name, T S::*member, Bounds bounds, const char* unit, const char* doc) {
-    return numeric(name, ParamKind::real, member, bounds, unit, doc);
+    return numeric(name, ParamKind::kReal, member, bounds, unit, doc);
   }
   template <class T>
   ParamTable& integer(const char* name, T S::*member, Bounds bounds, const char* unit, const char* doc) {
-    return numeric(name, ParamKind::integer, member, bounds, unit, doc);
+    return numeric(name, ParamKind::kInteger, member, bounds, unit, doc);
   }
   ParamTable& boolean(const char* name, bool S::*member, const char* doc) {
-    return numeric(name, ParamKind::boolean, member, closed(0.0, 1.0), "", doc);
+    return numeric(name, ParamKind::kBoolean, member, closed(0.0, 1.0), "", doc);
   }
   /// An enum (or any value type) chosen by name.
   template <class E>
   ParamTable& choice(const char* name, E S::*member, std::vector<std::pair<std::string, E>> options, const char* doc) {
-    Param<S> p = describe(name, ParamKind::choice, anyFinite(), "", doc);
+    Param<S> p = describe(name, ParamKind::kChoice, anyFinite(), "", doc);
     for (const auto& o : options) p.choices.push_back(o.first);
     p.get = [member, options](const S& s) {
       for (std::size_t i = 0; i < options.size(); ++i)
@@ -98,7 +98,7 @@ class ParamTable {
     return *this;
   }
   ParamTable& text(const char* name, std::string S::*member, const char* doc) {
-    Param<S> p = describe(name, ParamKind::text, anyFinite(), "", doc);
+    Param<S> p = describe(name, ParamKind::kText, anyFinite(), "", doc);
     p.get_text = [member](const S& s) { return s.*member; };
     p.set_text = [member](S& s, const std::string& v) { s.*member = v; };
     params_.push_back(std::move(p));
@@ -158,7 +158,7 @@ class ParamTable {
   std::vector<std::string> problems(const S& s) const {
     std::vector<std::string> out;
     for (const Param<S>& p : params_) {
-      if (p.kind != ParamKind::real && p.kind != ParamKind::integer) continue;
+      if (p.kind != ParamKind::kReal && p.kind != ParamKind::kInteger) continue;
       const double v = p.get(s);
       if (!p.bounds.contains(v)) out.push_back(boundsRefusal(qualified(p.name), v, p.bounds, p.unit));
     }
@@ -177,13 +177,13 @@ class ParamTable {
     for (const Param<S>& p : params_) {
       out += "| `" + qualified(p.name) + "` | ";
       switch (p.kind) {
-        case ParamKind::text:
+        case ParamKind::kText:
           out += p.get_text(defaults) + " | a name";
           break;
-        case ParamKind::boolean:
+        case ParamKind::kBoolean:
           out += std::string(p.get(defaults) != 0.0 ? "true" : "false") + " | true or false";
           break;
-        case ParamKind::choice: {
+        case ParamKind::kChoice: {
           out += p.choices.at(static_cast<std::size_t>(p.get(defaults))) + " | ";
           for (std::size_t i = 0; i < p.choices.size(); ++i) out += (i ? ", " : "") + p.choices[i];
           break;
@@ -229,7 +229,7 @@ class ParamTable {
     Param<S> p = describe(name, kind, bounds, unit, doc);
     p.get = [member](const S& s) { return static_cast<double>(s.*member); };
     p.set = [member](S& s, double v) { s.*member = static_cast<T>(v); };
-    if (kind == ParamKind::integer) {
+    if (kind == ParamKind::kInteger) {
       p.type_lowest = static_cast<double>(std::numeric_limits<T>::lowest());
       p.type_highest = static_cast<double>(std::numeric_limits<T>::max());
     }

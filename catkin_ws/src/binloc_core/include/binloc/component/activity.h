@@ -13,7 +13,7 @@
 namespace binloc {
 namespace component {
 
-enum class ActivityEnd : unsigned char { none, succeeded, failed, interrupted };
+enum class ActivityEnd : unsigned char { kNone, kSucceeded, kFailed, kInterrupted };
 const char* activityEndName(ActivityEnd end);
 
 /// The codels of one activity. start and exec return the next state (exec, or stop after
@@ -32,7 +32,7 @@ class Activity {
   struct Step {
     std::uint32_t started = 0;  // instance whose start codel ran (0: none)
     std::uint32_t ended = 0;    // instance whose stop codel ran (0: none)
-    ActivityEnd end = ActivityEnd::none;
+    ActivityEnd end = ActivityEnd::kNone;
     Exception exception;  // for end == failed
   };
 
@@ -43,9 +43,9 @@ class Activity {
   Step step(ActivityCodels& codels);
 
   /// For codels: the instance ends successfully / with an exception when stop has run.
-  void succeed() { end_ = ActivityEnd::succeeded; }
+  void succeed() { end_ = ActivityEnd::kSucceeded; }
   void fail(const Exception& e) {
-    end_ = ActivityEnd::failed;
+    end_ = ActivityEnd::kFailed;
     exception_ = e;
   }
 
@@ -55,13 +55,13 @@ class Activity {
   std::uint32_t pending() const { return pending_; }
   /// Drops the pending request (it will never start).
   void dropPending() { pending_ = 0; }
-  bool running() const { return state_ != CodelState::ether; }
+  bool running() const { return state_ != CodelState::kEther; }
 
  private:
-  CodelState state_ = CodelState::ether;
+  CodelState state_ = CodelState::kEther;
   std::uint32_t instance_ = 0, pending_ = 0;
   bool interrupt_ = false;
-  ActivityEnd end_ = ActivityEnd::none;
+  ActivityEnd end_ = ActivityEnd::kNone;
   Exception exception_;
 };
 

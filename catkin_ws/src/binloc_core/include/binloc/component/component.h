@@ -42,7 +42,7 @@ struct LocalizeGoal {
 /// A Localize instance that ended, as the ROS side reports it (action result).
 struct ActivityEvent {
   std::uint32_t instance = 0;
-  ActivityEnd end = ActivityEnd::none;
+  ActivityEnd end = ActivityEnd::kNone;
   Exception exception;
   PosteriorPort estimate;  // the newest posterior when it ended, every track
 };
@@ -122,7 +122,7 @@ class Component : private ActivityCodels {
   PortReader<PosteriorPort> posteriorPort() { return PortReader<PosteriorPort>(posterior_); }
   PortReader<CommandPort> commandPort() { return PortReader<CommandPort>(command_); }
   PortReader<StatePort> statePort() { return PortReader<StatePort>(state_); }
-  bool nextEvent(ActivityEvent& event) { return events_.tryPop(event); }
+  bool nextEvent(ActivityEvent* event) { return events_.tryPop(event); }
 
   // ---- task bodies, public so that tests step the component without the thread ----
   void filterTask(std::int64_t release_ns);
@@ -132,7 +132,7 @@ class Component : private ActivityCodels {
 
  private:
   struct Request {
-    enum Kind : unsigned char { localize, interrupt, reset, attributes } kind = localize;
+    enum class Kind : unsigned char { kLocalize, kInterrupt, kReset, kAttributes } kind = Kind::kLocalize;
     std::uint32_t instance = 0;
     LocalizeGoal goal;
     Attributes attrs;

@@ -13,10 +13,10 @@
 namespace binloc {
 namespace component {
 
-enum class Level : unsigned char { ok = 0, warn = 1, error = 2, stale = 3 };
+enum class Level : unsigned char { kOk = 0, kWarn = 1, kError = 2, kStale = 3 };
 
 struct Status {
-  Level level = Level::ok;
+  Level level = Level::kOk;
   std::string message;
   std::vector<std::pair<std::string, std::string>> values;  ///< key, value as diagnostic_updater prints it
 

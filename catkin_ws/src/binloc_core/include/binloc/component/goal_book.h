@@ -16,8 +16,8 @@ namespace component {
 
 /// How an ended instance is reported to its client.
 struct GoalOutcome {
-  enum class Verdict : unsigned char { succeeded, aborted, canceled };
-  Verdict verdict = Verdict::canceled;
+  enum class Verdict : unsigned char { kSucceeded, kAborted, kCanceled };
+  Verdict verdict = Verdict::kCanceled;
   std::string text;    ///< the status text
   std::string detail;  ///< the result's detail: the exception's, or why it was interrupted
 };

@@ -95,7 +95,7 @@ struct CommandPort {
   char strategy[kNameSize] = {0};
 };
 
-enum class CodelState : unsigned char { ether, start, exec, stop };
+enum class CodelState : unsigned char { kEther, kStart, kExec, kStop };
 const char* codelStateName(CodelState state);
 
 /// The component-state port (in the manner of genom_state): task accounts, the activity and its
@@ -105,7 +105,7 @@ struct StatePort {
   std::array<rt::TaskStats, 2> tasks{};
   std::size_t task_count = 0;
   char activity[kNameSize] = "Localize";
-  CodelState codel = CodelState::ether;
+  CodelState codel = CodelState::kEther;
   std::uint32_t activity_instance = 0;  // goal sequence number of the running instance (0: none)
   Exception last_exception;             // the last exception raised by any service
   std::uint64_t audio_gaps = 0, audio_dropped_chunks = 0, windows = 0, filter_steps = 0;

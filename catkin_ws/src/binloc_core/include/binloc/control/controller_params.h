@@ -10,14 +10,14 @@
 namespace binloc {
 
 /// Motion strategies, selectable at run time by name.
-enum class Strategy { Static, Rotation, Circular, InfoGradient, InfoHorizon };
+enum class Strategy { kStatic, kRotation, kCircular, kInfoGradient, kInfoHorizon };
 
 /// "static", "rotation", "circular", "info_gradient", "info_horizon". Throws
 /// std::invalid_argument naming the unknown name and the valid ones.
 Strategy parseStrategy(const std::string& name);
 const char* strategyName(Strategy strategy);
 
-enum class BaseKind { Holonomic, Differential };
+enum class BaseKind { kHolonomic, kDifferential };
 /// "holonomic" or "differential"; throws std::invalid_argument otherwise.
 BaseKind parseBaseKind(const std::string& name);
 
@@ -38,7 +38,7 @@ struct MotionLimits {
 struct ControllerParams {
   std::string strategy = "info_gradient";
   double period = 0.1;  ///< s, control period (10 Hz)
-  BaseKind base = BaseKind::Holonomic;
+  BaseKind base = BaseKind::kHolonomic;
   MotionLimits limits;
   /// The head's joints with their axes and limits (joints.h). The controller turns the head with
   /// the yaw joint and commands every other joint to hold still (velocity 0): the filter's

@@ -92,7 +92,7 @@ class HrtfSet {
 
  private:
   HrtfSet() = default;
-  void interpolate(double azimuth_rad, HrirPair& out) const;
+  void interpolate(double azimuth_rad, HrirPair* out) const;
 
   double sample_rate_ = 0.0;
   size_t taps_ = 0;

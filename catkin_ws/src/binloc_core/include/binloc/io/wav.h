@@ -16,7 +16,7 @@ struct AudioBuffer {
 };
 
 /// Sample encodings that writeWav can produce.
-enum class WavFormat { Int16, Int32, Float32 };
+enum class WavFormat { kInt16, kInt32, kFloat32 };
 
 /// Reads a WAV file (int16, int32 or float32 samples; any rate and channel count) into float
 /// samples. Throws std::runtime_error with one line naming the file and the problem when the
@@ -25,6 +25,6 @@ AudioBuffer readWav(const std::string& path);
 
 /// Writes `audio` as a WAV file with the given sample encoding (floats are clipped to [-1, 1]
 /// for the integer encodings). Throws std::runtime_error naming the file on failure.
-void writeWav(const std::string& path, const AudioBuffer& audio, WavFormat format = WavFormat::Float32);
+void writeWav(const std::string& path, const AudioBuffer& audio, WavFormat format = WavFormat::kFloat32);
 
 }  // namespace binloc

@@ -73,7 +73,7 @@ void readParams(const YAML::Node& section, const ParamTable<S>& table, S& s) {
       const YAML::Node v = findKey(section, p.name);
       if (!v) continue;
       const std::string key = table.qualified(p.name);
-      if (p.kind == ParamKind::text) {
+      if (p.kind == ParamKind::kText) {
         p.set_text(s, readText(v, key));
         continue;
       }

@@ -7,7 +7,7 @@
 
 namespace binloc {
 
-enum class StftWindow { Hann, Rectangular };
+enum class StftWindow { kHann, kRectangular };
 
 struct LikelihoodParams {
   /// Analysis window, s: one likelihood per window (0.05 s = the 20 Hz filter rate).
@@ -25,7 +25,7 @@ struct LikelihoodParams {
   /// ITD (~15 samples for KEMAR) free at each end of the window, hence 1500 + 669 + 2 x 15 +
   /// slack = 2205.
   bool interaural_alignment = true;
-  StftWindow window = StftWindow::Hann;
+  StftWindow window = StftWindow::kHann;
   /// Analysis band, Hz. Default: the paper's source (white noise through a 1 kHz wide band-pass
   /// centred on 1 kHz), which is also where speech has most of its energy (first formant and the
   /// lower second formant) and where the interaural phase is unambiguous. For wide-band speech

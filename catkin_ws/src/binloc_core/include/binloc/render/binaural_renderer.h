@@ -63,7 +63,7 @@ class BinauralRenderer {
   const RendererParams& params() const { return params_; }
 
  private:
-  void setHrir(double azimuth, std::vector<float>& left_reversed, std::vector<float>& right_reversed) const;
+  void setHrir(double azimuth, std::vector<float>* left_reversed, std::vector<float>* right_reversed) const;
   void prime();
 
   const HrtfSet& hrtf_;

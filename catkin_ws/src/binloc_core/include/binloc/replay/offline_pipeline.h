@@ -46,7 +46,7 @@ class OfflinePipeline {
   void addAudio(const float* interleaved_stereo, size_t frames);
   /// Runs every filter step whose window is complete and whose pose the poses so far cover,
   /// appending one row each to `rows`; returns how many.
-  size_t process(std::vector<EstimateRow>& rows);
+  size_t process(std::vector<EstimateRow>* rows);
 
   double stepPeriod() const { return chain_.windowPeriod(); }
   size_t windowFrames() const { return chain_.windowFrames(); }

@@ -41,10 +41,10 @@ class SpscRing {
     return &slots_[tail];
   }
   void popFront() { tail_.store(next(tail_.load(std::memory_order_relaxed)), std::memory_order_release); }
-  bool tryPop(T& out) {
+  bool tryPop(T* out) {
     const T* slot = front();
     if (!slot) return false;
-    out = *slot;
+    *out = *slot;
     popFront();
     return true;
   }

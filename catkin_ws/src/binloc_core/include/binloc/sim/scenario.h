@@ -26,10 +26,10 @@ struct SourceSpec {
   double azimuth_min = -kPi, azimuth_max = kPi;
 };
 
-enum class SignalKind { BandNoise, WhiteNoise, Wav };
+enum class SignalKind { kBandNoise, kWhiteNoise, kWav };
 
 struct SignalSpec {
-  SignalKind kind = SignalKind::BandNoise;
+  SignalKind kind = SignalKind::kBandNoise;
   double centre_hz = 1000.0, bandwidth_hz = 1000.0;  ///< band noise (the paper's source)
   std::string wav_path;                              ///< kind = Wav
   double intermittency_period_s = 0.0;               ///< 0: always on

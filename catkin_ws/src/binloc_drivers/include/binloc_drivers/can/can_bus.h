@@ -77,7 +77,7 @@ class CanBus {
   bool write(const can_frame& frame);
   // Waits at most timeout_ms (0: do not wait) for one frame. Error frames (CAN_ERR_FLAG) update
   // state() and are returned as kErrorFrame when their class is in the error mask.
-  ReadStatus read(can_frame& frame, int timeout_ms);
+  ReadStatus read(can_frame* frame, int timeout_ms);
   // Closes and reopens the socket (after a disconnect, or when the restart policy gives up on
   // the controller). false (reason in lastError()) if it cannot be reopened yet.
   bool reopen();

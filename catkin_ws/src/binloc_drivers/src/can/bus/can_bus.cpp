@@ -168,7 +168,8 @@ bool CanBus::write(const can_frame& frame) {
   return true;
 }
 
-ReadStatus CanBus::read(can_frame& frame, int timeout_ms) {
+ReadStatus CanBus::read(can_frame* frame_out, int timeout_ms) {
+  can_frame& frame = *frame_out;
   remindRestart();
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
   for (;;) {

@@ -103,7 +103,7 @@ void CanopenNetwork::lost(const std::string& why, double now) {
 void CanopenNetwork::readFrames(double now) {
   can_frame f;
   for (;;) {
-    const can::ReadStatus r = bus_->read(f, 0);
+    const can::ReadStatus r = bus_->read(&f, 0);
     if (r == can::ReadStatus::kTimeout) break;
     if (r == can::ReadStatus::kClosed) return lost(bus_->lastError(), now);
     if (r != can::ReadStatus::kFrame || (f.can_id & (CAN_EFF_FLAG | CAN_RTR_FLAG))) continue;

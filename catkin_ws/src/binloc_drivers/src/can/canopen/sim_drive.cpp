@@ -181,7 +181,7 @@ void SimDrive::step(double now) {
   if (bus_) {
     can_frame f;
     for (;;) {
-      const can::ReadStatus r = bus_->read(f, 0);
+      const can::ReadStatus r = bus_->read(&f, 0);
       if (r == can::ReadStatus::kFrame) {
         onFrame(f, now);
       } else if (r == can::ReadStatus::kClosed) {
