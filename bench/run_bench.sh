@@ -57,8 +57,10 @@ mapfile -t benches < <( { find "$BINLOC_DEVEL/lib" "$BINLOC_DEVEL/bin" -maxdepth
   find "$BINLOC_BUILD" -path "$BINLOC_BUILD/bench_peers" -prune -o -path '*/CMakeFiles' -prune -o \
     -type f -perm -u+x -name '*_bench' -print; } 2>/dev/null | awk -F/ '!seen[$NF]++')
 benches+=("$tools/stage1_scaling")
+done_benches=0
 for b in "${benches[@]}"; do
   name="$(basename "$b")"
+  done_benches=$((done_benches + 1))
   # The command as a user types it: the devel and build folders by their env.sh variables.
   shown="${b/#$BINLOC_DEVEL/\$BINLOC_DEVEL}"
   echo "${shown/#$BINLOC_BUILD/\$BINLOC_BUILD}" > "$work/text/$name.cmd"
@@ -69,7 +71,7 @@ for b in "${benches[@]}"; do
   else
     run timeout 600 "$BINLOC_ROOT/scripts/in_netns.sh" "$b" >"$work/text/$name.txt" 2>&1 || echo "exit $?" >>"$work/text/$name.txt"
   fi
-  echo "bench:   $name"
+  echo "bench:   $name ($done_benches/${#benches[@]} programs, $(date -u +%H:%M:%S))"
 done
 
 step "6/7 whole system"

@@ -23,6 +23,9 @@
   <depend>tf2_ros</depend>
   <depend>rosbag</depend>
   <depend>boost</depend>
+  <depend>cli11</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <exec_depend>python3-tqdm</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
 

@@ -17,6 +17,7 @@
   <depend>std_srvs</depend>
   <depend>diagnostic_updater</depend>
   <depend>tf2_ros</depend>
+  <build_depend>cli11</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
 

@@ -4,6 +4,9 @@
 set(CATKIN_DEVEL_PREFIX ${PROJECT_BINARY_DIR}/devel)
 set(CATKIN_GLOBAL_BIN_DESTINATION bin)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
+# The package's version, read from package.xml as catkin_package() reads it.
+file(STRINGS ${PROJECT_SOURCE_DIR}/package.xml BINLOC_VERSION_LINE REGEX "<version>")
+string(REGEX REPLACE ".*<version>([^<]*)</version>.*" "\\1" ${PROJECT_NAME}_VERSION "${BINLOC_VERSION_LINE}")
 
 option(CATKIN_ENABLE_TESTING "the gtests (Debian's googletest), run by ctest" ON)
 if(CATKIN_ENABLE_TESTING)

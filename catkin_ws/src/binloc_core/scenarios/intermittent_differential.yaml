@@ -13,4 +13,4 @@ signal:
 snr_db: 15
 kinematics: {base: differential, odometry_translation_std: 0.0316}
 filter: {odometry_translation_variance: 1.0e-3}   # = odometry_translation_std^2: a worse odometry
-likelihood: {frame_length: 512, hop: 256}
+likelihood: {frame_s: 0.032, hop_s: 0.016}

@@ -26,8 +26,8 @@ joints:                     # the head's joints, base side first: one yaw neck
   - {name: neck_joint, axis: yaw, min: -2.0, max: 2.0, max_speed: 1.0}
 likelihood:
   window_s: 0.05            # one likelihood per 50 ms: the 20 Hz filter
-  frame_length: 512         # 32 ms at 16 kHz
-  hop: 256
+  frame_s: 0.032            # 512 samples at 16 kHz
+  hop_s: 0.016
   band_low_hz: 500
   band_high_hz: 1500
 controller:

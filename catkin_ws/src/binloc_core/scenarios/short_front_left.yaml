@@ -5,4 +5,4 @@ sample_rate: 16000
 source: {position: [1.0, 1.732]}
 signal: {type: band_noise, centre_hz: 1000, bandwidth_hz: 1000}
 snr_db: 20
-likelihood: {frame_length: 512, hop: 256}
+likelihood: {frame_s: 0.032, hop_s: 0.016}

@@ -27,6 +27,7 @@ import subprocess
 import sys
 
 import numpy as np
+import tqdm
 
 STRATEGIES = ["static", "rotation", "circular", "info_gradient", "info_horizon"]
 CHI2_2DOF_99 = 9.210340371976182  # 99% quantile of chi-square with 2 degrees of freedom
@@ -270,13 +271,13 @@ def main(argv=None):
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {pool.submit(run_one, args.binary, args.scenario, s, seed, args.work,
                                s == traj_strategy and seed == traj_seed): (s, seed) for s, seed in jobs}
-        done = 0
-        for fut in concurrent.futures.as_completed(futures):
-            s, seed = futures[fut]
-            results[s][seed] = fut.result()
-            done += 1
-            if done % 25 == 0 or done == len(jobs):
-                sys.stderr.write("binloc_eval: %d/%d runs\n" % (done, len(jobs)))
+        # Progress on stderr (tqdm: runs done, rate, time left); a log file gets its final line.
+        with tqdm.tqdm(total=len(jobs), desc="binloc_eval", unit="run", file=sys.stderr,
+                       mininterval=1.0) as progress:
+            for fut in concurrent.futures.as_completed(futures):
+                s, seed = futures[fut]
+                results[s][seed] = fut.result()
+                progress.update(1)
 
     stats = evaluate(results, args.certainty_entropy, args.steady_window)
     print_table(stats, args.certainty_entropy)

@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "binloc/io/cli.h"
 #include "binloc/rt/angles.h"
 #include "binloc/rt/clock.h"
 #include "binloc/rt/percentiles.h"
@@ -55,21 +56,19 @@ void warnIfRefused(const binloc::rt::RealtimeStatus& status) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = binloc::cli;
   double seconds = 10.0, sync_ms = 10.0;
   int rt = 0;
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i];
-    if (a == "--seconds")
-      seconds = std::atof(argv[i + 1]);
-    else if (a == "--sync-ms")
-      sync_ms = std::atof(argv[i + 1]);
-    else if (a == "--rt")
-      rt = std::atoi(argv[i + 1]);
-    else {
-      std::fprintf(stderr, "usage: binloc_can_bench [--seconds S] [--sync-ms P] [--rt PRIORITY]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"Whole-run measurement of the CAN neck path in real time on the simulated bus.", "binloc_can_bench"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--seconds", seconds, "s measured")->check(CLI::PositiveNumber);
+  app.add_option("--sync-ms", sync_ms, "ms between SYNC frames")->check(CLI::PositiveNumber);
+  app.add_option("--rt", rt, "SCHED_FIFO priority of the master (drive P-1, bus and sniffer P-2); 0: none")
+      ->check(CLI::Range(0, 99));
+  app.footer(
+      "Prints p50/p99/max of the command-to-frame latency, the SYNC period jitter and the master's wake-up "
+      "lateness.\nExit status: 0 after the run; 2 on bad usage (the option is named on stderr).");
+  if (const int status = cli::parse(&app, argc, argv); status >= 0) return status;
   warnIfRefused(binloc::rt::applyRealtime(fifo(rt > 2 ? rt - 2 : 0)));  // inherited by the bus server thread
   const std::string path = "/tmp/binloc_can_bench_" + std::to_string(::getpid()) + ".sock";
   can::SimCanBus bus(path);

@@ -42,15 +42,15 @@ BAG_TOPICS = ['/binloc/audio', '/tf', '/tf_static', '/binloc/joint_states', '/bi
 
 
 class Events:
-    """Timestamped lines: printed (progress) and kept for the report."""
+    """Timestamped lines: printed (progress: time into the run, of its duration) and kept for the report."""
 
-    def __init__(self, t0):
-        self.t0, self.items = t0, []
+    def __init__(self, t0, duration):
+        self.t0, self.duration, self.items = t0, duration, []
 
     def log(self, text):
         t = time.time() - self.t0
         self.items.append((round(t, 2), text))
-        print('soak %6.0f s  %s' % (t, text), flush=True)
+        print('soak %6.0f/%.0f s (%3.0f %%)  %s' % (t, self.duration, 100.0 * t / self.duration, text), flush=True)
 
 
 class Soak:
@@ -61,7 +61,7 @@ class Soak:
         os.makedirs(self.bag_dir, exist_ok=True)
         for f in os.listdir(self.bag_dir):
             os.remove(os.path.join(self.bag_dir, f))
-        self.events = Events(time.time())
+        self.events = Events(time.time(), args.duration)
         self.rng = random.Random(args.seed)
         self.slot = args.slot or min(300.0, max(60.0, args.duration / 12.0))
         self.localize_s = min(40.0, 0.5 * self.slot)

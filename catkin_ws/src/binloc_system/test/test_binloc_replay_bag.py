@@ -116,6 +116,42 @@ class ReplayBag(unittest.TestCase):
         self.assertTrue(any(row.split(',')[1] for row in from_bag[1:]), 'no initialised row')
         self.assertEqual(from_bag, from_wav)
 
+    def test_export_replays_to_the_same_estimates(self):
+        # --export-wav / --export-trajectory write the two inputs the bag route read: replayed
+        # with --wav and --trajectory they give the bag route's EST.csv, row for row; the audio is
+        # the one extracted independently above, sample for sample.
+        from scipy.io import wavfile
+        for name in ('info_gradient.bag', 'static.bag'):
+            bag = os.path.join(FIXTURES, name)
+            wav, traj = self.path(name + '.wav'), self.path(name + '.csv')
+            p = replay('--bag', bag, '--export-wav', wav, '--export-trajectory', traj)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(p.stderr, '', 'an export alone replays nothing')
+            p = replay('--bag', bag, '--out', self.path('bag.csv'))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            p = replay('--wav', wav, '--trajectory', traj, '--out', self.path('wav.csv'))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with open(self.path('bag.csv')) as f:
+                from_bag = f.read().splitlines()
+            with open(self.path('wav.csv')) as f:
+                from_wav = f.read().splitlines()
+            self.assertGreater(len(from_bag), 150, name)
+            self.assertEqual(from_bag, from_wav, name)
+            extract(bag, self.path('x.wav'), self.path('x.csv'))
+            rate, exported = wavfile.read(wav)
+            expected_rate, expected = wavfile.read(self.path('x.wav'))
+            self.assertEqual(rate, expected_rate)
+            self.assertEqual(exported.dtype, np.float32)
+            np.testing.assert_array_equal(exported, expected)
+            with open(traj) as f:
+                self.assertEqual(f.readline().strip(), 't,x,y,yaw')
+                exported_poses = np.loadtxt(f, delimiter=',')
+            expected_poses = np.loadtxt(self.path('x.csv'), delimiter=',', skiprows=1)
+            self.assertEqual(exported_poses.shape, expected_poses.shape)
+            np.testing.assert_allclose(exported_poses[:, :3], expected_poses[:, :3], atol=1e-5)
+            yaw_error = np.angle(np.exp(1j * (exported_poses[:, 3] - expected_poses[:, 3])))  # unwrapped there
+            np.testing.assert_allclose(yaw_error, 0.0, atol=1e-5)
+
     def test_moving_head_agrees_and_ends_at_the_true_source(self):
         bag = os.path.join(FIXTURES, 'info_gradient.bag')
         p = replay('--bag', bag, '--out', self.path('EST.csv'))

@@ -4,6 +4,8 @@
 #include <cinttypes>
 #include <cmath>
 
+#include "binloc/likelihood/clipping.h"
+
 namespace binloc {
 namespace component {
 
@@ -52,12 +54,13 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
   ref_index_ = chunk.first_sample_index;
 
   const std::size_t frames = std::min<std::size_t>(chunk.frames, AudioChunk::kMaxFrames);
-  std::uint64_t nonfinite = 0;
+  std::uint64_t nonfinite = 0, clipped = 0;
   for (std::size_t f = 0; f < frames; ++f) {
     const std::size_t slot = static_cast<std::size_t>((end_index_ + f) % capacity_frames_);
     const float left = chunk.samples[2 * f], right = chunk.samples[2 * f + 1];
     history_[2 * slot] = left;
     history_[2 * slot + 1] = right;
+    clipped += (isClipped(left) ? 1u : 0u) + (isClipped(right) ? 1u : 0u);
     const int bad = (std::isfinite(left) ? 0 : 1) + (std::isfinite(right) ? 0 : 1);
     if (bad > 0) {
       nonfinite += static_cast<std::uint64_t>(bad);
@@ -67,6 +70,10 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
   if (nonfinite > 0) {
     ++nonfinite_chunks_;
     nonfinite_samples_ += nonfinite;
+  }
+  if (clipped > 0) {
+    ++clipped_chunks_;
+    clipped_samples_ += clipped;
   }
   end_index_ += frames;
   start_index_ = std::max(start_index_, end_index_ > capacity_frames_ ? end_index_ - capacity_frames_ : 0);

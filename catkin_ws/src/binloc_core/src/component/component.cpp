@@ -215,7 +215,8 @@ void Component::runFilterStep(std::int64_t release_ns) {
   pipeline_->estimate(window_.data(), lik);
   // Stage 1 refuses a window of bad numbers or digital silence: it then carries no direction,
   // and the filter below only predicts.
-  if (!lik.valid) ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : silent_windows_);
+  if (!lik.valid)
+    ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : lik.clipped ? clipped_windows_ : silent_windows_);
   lik.header.seq = windows_;
   lik.header.stamp = t;
   lik.header.audio_arrival_ns = newest_arrival_ns_;
@@ -407,6 +408,9 @@ void Component::cycleEnd(std::int64_t) {
   s.nonfinite_samples = audio_.nonFiniteSamples();
   s.nonfinite_windows = nonfinite_windows_;
   s.silent_windows = silent_windows_;
+  s.clipped_chunks = audio_.clippedChunks();
+  s.clipped_samples = audio_.clippedSamples();
+  s.clipped_windows = clipped_windows_;
   s.nonfinite_inputs = nonfinite_inputs_;
   s.posterior_rejections = posterior_rejections_;
   s.filter = filter_health_;

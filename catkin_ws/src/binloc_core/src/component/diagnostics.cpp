@@ -75,8 +75,8 @@ Status inputStatus(const StatePort& s) {
 }
 
 std::uint64_t BadNumberReport::total(const StatePort& s) {
-  return s.nonfinite_chunks + s.nonfinite_windows + s.silent_windows + s.nonfinite_inputs + s.filter.total() +
-         s.posterior_rejections;
+  return s.nonfinite_chunks + s.nonfinite_windows + s.silent_windows + s.clipped_chunks + s.clipped_windows +
+         s.nonfinite_inputs + s.filter.total() + s.posterior_rejections;
 }
 
 Status BadNumberReport::report(const StatePort& s) {
@@ -99,6 +99,9 @@ Status BadNumberReport::report(const StatePort& s) {
   status.add("non-finite audio samples", s.nonfinite_samples);
   status.add("windows with non-finite samples", s.nonfinite_windows);
   status.add("silent windows", s.silent_windows);
+  status.add("clipped audio chunks", s.clipped_chunks);
+  status.add("clipped audio samples", s.clipped_samples);
+  status.add("windows refused as clipped", s.clipped_windows);
   status.add("non-finite poses or neck positions", s.nonfinite_inputs);
   status.add("posteriors rejected", s.posterior_rejections);
   status.add("filter: invalid likelihood points", s.filter.invalid_likelihood_points);

@@ -46,6 +46,7 @@ void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
   std::copy_n(r.peak_azimuth.begin(), out.peak_count, out.peak_azimuth.begin());
   std::copy_n(r.peak_log_likelihood.begin(), out.peak_count, out.peak_log_likelihood.begin());
   out.valid = r.valid;
+  out.clipped = r.clipped;
   out.active = r.valid && r.active;
   out.statistic = r.statistic;
   out.threshold = r.threshold;

@@ -12,6 +12,13 @@ target_link_libraries(binloc_io PUBLIC PkgConfig::SNDFILE PkgConfig::SAMPLERATE 
 add_library(binloc_io_params pipeline_params.cpp)
 target_link_libraries(binloc_io_params PUBLIC binloc_io binloc_likelihood binloc_filter binloc_control)
 
+# The CLIs' one argument parser (binloc/io/cli.h: CLI11, header-only) and their --version,
+# package.xml's (catkin reads it; the plain build in cmake/without_catkin.cmake).
+find_package(CLI11 REQUIRED CONFIG)
+add_library(binloc_cli INTERFACE)
+target_link_libraries(binloc_cli INTERFACE CLI11::CLI11)
+target_compile_definitions(binloc_cli INTERFACE BINLOC_VERSION="${binloc_core_VERSION}")
+
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_io
     ${PROJECT_SOURCE_DIR}/test/io/test_wav.cpp

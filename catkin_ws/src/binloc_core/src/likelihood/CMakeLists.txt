@@ -10,7 +10,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_likelihood
     ${PROJECT_SOURCE_DIR}/test/likelihood/test_gamma_law.cpp
     ${PROJECT_SOURCE_DIR}/test/likelihood/test_stft_noise_law.cpp
-    ${PROJECT_SOURCE_DIR}/test/likelihood/test_azimuth_estimator.cpp)
+    ${PROJECT_SOURCE_DIR}/test/likelihood/test_azimuth_estimator.cpp
+    ${PROJECT_SOURCE_DIR}/test/likelihood/test_sample_rates.cpp)
   target_link_libraries(test_likelihood binloc_likelihood binloc_render gtest_main)
   # Own executable: it replaces the global operator new to count allocations.
   catkin_add_gtest(test_likelihood_no_allocation ${PROJECT_SOURCE_DIR}/test/likelihood/test_likelihood_no_allocation.cpp)
@@ -19,7 +20,7 @@ endif()
 
 # CLI: stage 1 on a WAV file, on PATH after sourcing the devel space.
 add_executable(binloc_azimuth ${PROJECT_SOURCE_DIR}/tools/binloc_azimuth/main.cpp)
-target_link_libraries(binloc_azimuth binloc_likelihood binloc_io binloc_hrtf)
+target_link_libraries(binloc_azimuth binloc_likelihood binloc_io binloc_hrtf binloc_cli)
 set_target_properties(binloc_azimuth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 install(TARGETS binloc_azimuth RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 

@@ -40,10 +40,14 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   if (std::abs(sample_rate - hrtf.sampleRate()) > 1e-6)
     throw std::invalid_argument("AzimuthEstimator: audio at " + std::to_string(sample_rate) + " Hz but HRTF at " +
                                 std::to_string(hrtf.sampleRate()) + " Hz (resample one of them)");
-  const size_t n = params_.frame_length;
-  if (n < hrtf.taps())
-    throw std::invalid_argument("AzimuthEstimator: frame_length must be at least the HRIR length (" +
-                                std::to_string(hrtf.taps()) + ")");
+  frame_length_ = static_cast<size_t>(std::lround(params_.frame_s * sample_rate));
+  hop_ = std::max<size_t>(1, static_cast<size_t>(std::lround(params_.hop_s * sample_rate)));
+  const size_t n = frame_length_;
+  const std::string at_rate = " samples at " + formatNumber(sample_rate) + " Hz";
+  if (n < std::max<size_t>(16, hrtf.taps()))
+    throw std::invalid_argument("AzimuthEstimator: frame_s (" + formatNumber(params_.frame_s) +
+                                " s = " + std::to_string(n) + at_rate + ") must hold the HRIR (" +
+                                std::to_string(hrtf.taps()) + " taps) and 16 samples; raise frame_s");
   window_frames_ = static_cast<size_t>(std::lround(params_.window_s * sample_rate));
   // Realignment room: the frames keep half the largest ITD of the grid free at both ends.
   double max_itd = 0.0;
@@ -54,8 +58,12 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   max_shift_ = params_.interaural_alignment ? static_cast<int>(std::ceil(max_itd)) : 0;
   margin_ = static_cast<size_t>((max_shift_ + 1) / 2);
   if (window_frames_ < n + 2 * margin_)
-    throw std::invalid_argument("AzimuthEstimator: window_s shorter than one STFT frame (plus the alignment margin)");
-  stft_frames_ = (window_frames_ - 2 * margin_ - n) / params_.hop + 1;
+    throw std::invalid_argument("AzimuthEstimator: window_s (" + formatNumber(params_.window_s) +
+                                " s = " + std::to_string(window_frames_) + at_rate +
+                                ") is shorter than one STFT frame, frame_s (" + std::to_string(n) + at_rate +
+                                "), plus the interaural alignment margin (2 x " + std::to_string(margin_) +
+                                "); raise window_s or lower frame_s");
+  stft_frames_ = (window_frames_ - 2 * margin_ - n) / hop_ + 1;
   bin_lo_ = static_cast<size_t>(std::ceil(params_.band_low_hz * n / sample_rate));
   // The DC and Nyquist bins are real: not complex degrees of freedom (and the window's 3-term
   // spectra in analyse() read one bin either side of the band).
@@ -143,7 +151,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   result_.log_likelihood.assign(grid, 0.0);
   result_.peak_azimuth.reserve(params_.max_peaks);
   result_.peak_log_likelihood.reserve(params_.max_peaks);
-  const StftNoiseLaw noise_law = stftNoiseLaw(window_, params_.hop, stft_frames_, bin_lo_, bin_hi_);
+  const StftNoiseLaw noise_law = stftNoiseLaw(window_, hop_, stft_frames_, bin_lo_, bin_hi_);
   computeFixedDirectionLaw(noise_law);
   result_.information_scale = fixed_shape_ / static_cast<double>(k * stft_frames_);
   calibrateNullLaw(noise_law);
@@ -280,13 +288,13 @@ void AzimuthEstimator::addFrame(const cd* left, const cd* right, int shift) {
 // Y'(k) = (pi/N) (R(k-1) - R(k+1)) / 2j, and w'' = (2 pi^2/N^2) cos(2 pi i/N) has
 // Y''(k) = (pi/N)^2 (R(k-1) + R(k+1)). All three are kept per frame (band_, slope_, curvature_).
 double AzimuthEstimator::analyse(const float* x, int shift) {
-  const size_t n = params_.frame_length, k = bins();
+  const size_t n = frame_length_, k = bins();
   const int left_offset = -static_cast<int>(std::floor(shift / 2.0)), right_offset = shift + left_offset;
   const cd slope_gain(0.0, -0.5 * kPi / static_cast<double>(n));  // (pi/N) / 2j
   const double curvature_gain = kPi * kPi / static_cast<double>(n * n);
   cross_spectra_.setZero();
   for (size_t t = 0; t < stft_frames_; ++t) {
-    const long base = static_cast<long>(margin_ + t * params_.hop);
+    const long base = static_cast<long>(margin_ + t * hop_);
     for (int ear = 0; ear < 2; ++ear) {
       const float* frame_start = x + 2 * (base + (ear == 0 ? left_offset : right_offset));
       for (size_t i = 0; i < n; ++i) frame_[i] = frame_start[2 * i + ear];
@@ -435,8 +443,9 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   r.peak_azimuth.clear();
   r.peak_log_likelihood.clear();
 
-  // Bad numbers, digital silence and a window with no energy in the analysis band (a DC offset
-  // alone, say) carry no direction: report them, keep the state.
+  // Bad numbers, clipping, digital silence and a window with no energy in the analysis band (a
+  // DC offset alone, say) carry no direction: report them, keep the state.
+  r.clipped = false;
   const auto refuse = [this, &r]() -> const WindowResult& {
     r.valid = false;
     r.active = false;
@@ -448,9 +457,15 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   };
   double energy = 0.0;
   bool finite = true;
+  size_t clipped = 0;
   for (size_t i = 0; i < 2 * frames; ++i) {
     finite = finite && std::isfinite(x[i]);
+    clipped += isClipped(x[i]) ? 1 : 0;
     energy += static_cast<double>(x[i]) * x[i];
+  }
+  if (finite && static_cast<double>(clipped) > params_.max_clipped_fraction * static_cast<double>(2 * frames)) {
+    r.clipped = true;
+    return refuse();
   }
   if (!finite || !(energy > 0.0) || !std::isfinite(energy)) return refuse();
 

@@ -7,14 +7,16 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
   static const ParamTable<P> t =
       ParamTable<P>("likelihood")
           .real("window_s", &P::window_s, above(0.0), "s", "analysis window: one likelihood per window")
-          .integer("frame_length", &P::frame_length, atLeast(16), "samples", "STFT frame length at the HRTF rate")
-          .integer("hop", &P::hop, atLeast(1), "samples", "STFT hop, at most frame_length")
+          .real("frame_s", &P::frame_s, above(0.0), "s", "STFT frame length, rounded to samples at the audio rate")
+          .real("hop_s", &P::hop_s, above(0.0), "s", "STFT hop, at most frame_s, rounded to samples at the audio rate")
           .boolean("interaural_alignment", &P::interaural_alignment,
                    "realign the ears' frames by a first-pass ITD before the final likelihood")
           .choice("window", &P::window, {{"hann", StftWindow::kHann}, {"rectangular", StftWindow::kRectangular}},
                   "STFT window")
           .real("band_low_hz", &P::band_low_hz, atLeast(0.0), "Hz", "analysis band, lower edge")
           .real("band_high_hz", &P::band_high_hz, above(0.0), "Hz", "analysis band, upper edge")
+          .real("max_clipped_fraction", &P::max_clipped_fraction, closed(0.0, 1.0), "",
+                "largest fraction of a window's samples at full scale; a window with more is refused")
           .real("false_alarm_rate", &P::false_alarm_rate, open(0.0, 1.0), "",
                 "probability that a noise-only window is declared active")
           .real("noise_adaptation", &P::noise_adaptation, openClosed(0.0, 1.0), "",
@@ -26,9 +28,9 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
                    "noise-only windows simulated to calibrate the detector's null law")
           .integer("calibration_seed", &P::calibration_seed, anyFinite(), "", "seed of that calibration")
           .check([](const P& p) {
-            return p.hop <= p.frame_length ? std::string()
-                                           : "hop (" + std::to_string(p.hop) + ") must be at most frame_length (" +
-                                                 std::to_string(p.frame_length) + ")";
+            return p.hop_s <= p.frame_s ? std::string()
+                                        : "hop_s (" + formatNumber(p.hop_s) + " s) must be at most frame_s (" +
+                                              formatNumber(p.frame_s) + " s)";
           })
           .check([](const P& p) {
             return p.band_high_hz > p.band_low_hz ? std::string()

@@ -18,7 +18,7 @@ const WindowResult& StageChain::analyse(const float* interleaved_stereo) {
   if (!window_->valid) {  // rare: telling why costs one pass over the refused window only
     const bool finite =
         std::all_of(interleaved_stereo, interleaved_stereo + 2 * frames, [](float x) { return std::isfinite(x); });
-    ++(finite ? refused_.silent : refused_.nonfinite);
+    ++(!finite ? refused_.nonfinite : window_->clipped ? refused_.clipped : refused_.silent);
   }
   return *window_;
 }

@@ -16,7 +16,7 @@ else()
   add_executable(binloc_replay_cli ${PROJECT_SOURCE_DIR}/tools/binloc_replay/main.cpp
     ${PROJECT_SOURCE_DIR}/tools/binloc_replay/bag_recording_without_ros.cpp)
 endif()
-target_link_libraries(binloc_replay_cli binloc_replay binloc_io_params)
+target_link_libraries(binloc_replay_cli binloc_replay binloc_io_params binloc_cli)
 set_target_properties(binloc_replay_cli PROPERTIES OUTPUT_NAME binloc_replay
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 install(TARGETS binloc_replay_cli RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,6 +81,19 @@ Trajectory readTrajectoryCsv(const std::string& path) {
   }
   if (trajectory.empty()) throw std::runtime_error(path + ": no trajectory samples");
   return trajectory;
+}
+
+void writeTrajectoryCsv(const std::string& path, const Trajectory& trajectory) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot create trajectory file");
+  out.precision(std::numeric_limits<double>::max_digits10);
+  out << "t,x,y,yaw\n";
+  for (size_t i = 0; i < trajectory.size(); ++i) {
+    const Pose2& p = trajectory.pose(i);
+    out << trajectory.time(i) << ',' << p.x << ',' << p.y << ',' << p.yaw << '\n';
+  }
+  out.close();
+  if (!out) throw std::runtime_error(path + ": write failed");
 }
 
 std::string checkTrajectory(const Trajectory& trajectory, double first_step, double last_step, double min_rate_hz) {

@@ -2,10 +2,10 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "binloc/control/itd_fit.h"
 #include "binloc/io/resample.h"
@@ -55,29 +55,27 @@ JointArray initialJoints(const Scenario& s) {
   return joints;
 }
 
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 }  // namespace
 
 std::string summaryJson(const Summary& s) {
-  std::ostringstream o;
-  o << "{\"scenario\": \"" << s.scenario << "\", \"strategy\": \"" << s.strategy << "\", \"seed\": " << s.seed
-    << ", \"duration_s\": " << jsonNumber(s.duration_s) << ", \"source_range_m\": " << jsonNumber(s.source_range)
-    << ", \"source_azimuth_deg\": " << jsonNumber(rad2deg(s.source_azimuth))
-    << ", \"final_azimuth_error_deg\": " << jsonNumber(s.final_azimuth_error_deg)
-    << ", \"final_range_error_m\": " << jsonNumber(s.final_range_error_m)
-    << ", \"final_range_error_rel\": " << jsonNumber(s.final_range_error_rel)
-    << ", \"front_back_correct\": " << (s.front_back_correct ? "true" : "false")
-    << ", \"time_to_5deg_s\": " << jsonNumber(s.time_to_5deg_s)
-    << ", \"final_entropy\": " << jsonNumber(s.final_entropy) << ", \"wall_time_s\": " << jsonNumber(s.wall_time_s)
-    << ", \"loop_time_s\": " << jsonNumber(s.loop_time_s) << ", \"realtime_factor\": " << jsonNumber(s.realtime_factor)
-    << "}";
-  return o.str();
+  // In the order a reader expects; a non-finite number is written as null (nlohmann's rule).
+  nlohmann::ordered_json j;
+  j["scenario"] = s.scenario;
+  j["strategy"] = s.strategy;
+  j["seed"] = s.seed;
+  j["duration_s"] = s.duration_s;
+  j["source_range_m"] = s.source_range;
+  j["source_azimuth_deg"] = rad2deg(s.source_azimuth);
+  j["final_azimuth_error_deg"] = s.final_azimuth_error_deg;
+  j["final_range_error_m"] = s.final_range_error_m;
+  j["final_range_error_rel"] = s.final_range_error_rel;
+  j["front_back_correct"] = s.front_back_correct;
+  j["time_to_5deg_s"] = s.time_to_5deg_s;
+  j["final_entropy"] = s.final_entropy;
+  j["wall_time_s"] = s.wall_time_s;
+  j["loop_time_s"] = s.loop_time_s;
+  j["realtime_factor"] = s.realtime_factor;
+  return j.dump();
 }
 
 Simulator::Simulator(const Scenario& scenario, const std::string& strategy, uint64_t seed)

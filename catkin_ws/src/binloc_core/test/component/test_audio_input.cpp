@@ -2,6 +2,7 @@
 // non-finite samples it counts and marks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "binloc/component/audio_input.h"
+#include "binloc/likelihood/clipping.h"
 
 using namespace binloc::component;
 
@@ -120,4 +122,36 @@ TEST(AudioAccumulator, CountsNonFiniteSamplesAndMarksTheWindowsHoldingThem) {
   EXPECT_FALSE(acc.ingest(*chunk(0, 30), gap));
   acc.takeWindow(w.data());
   EXPECT_FALSE(acc.lastWindowNonFinite());
+}
+
+// Clipped samples (at or beyond full scale, either sign; clipping.h) are counted per chunk and
+// kept as they are; NaN and Inf are not clipped, a value just below full scale is not either.
+TEST(AudioAccumulator, CountsClippedSamples) {
+  AudioAccumulator acc(kRate, 25);
+  Exception gap;
+  const auto quiet = [](std::uint64_t first, std::uint32_t frames) {  // chunk()'s ramp passes full scale
+    auto c = chunk(first, frames);
+    std::fill_n(c->samples, 2 * frames, 0.25f);
+    return c;
+  };
+  auto c = quiet(0, 30);
+  c->samples[2 * 3] = 1.0f;
+  c->samples[2 * 3 + 1] = -1.0f;
+  c->samples[2 * 7] = 1.7f;
+  c->samples[2 * 8] = std::nextafter(kClipLevel, 0.0f);
+  c->samples[2 * 9] = std::numeric_limits<float>::infinity();
+  ASSERT_TRUE(acc.ingest(*c, gap));
+  EXPECT_EQ(acc.clippedChunks(), 1u);
+  EXPECT_EQ(acc.clippedSamples(), 3u);
+  EXPECT_EQ(acc.nonFiniteSamples(), 1u);
+  ASSERT_TRUE(acc.ingest(*quiet(30, 10), gap));
+  EXPECT_EQ(acc.clippedChunks(), 1u);
+  c = quiet(40, 10);
+  c->samples[2 * 2 + 1] = -kClipLevel;
+  ASSERT_TRUE(acc.ingest(*c, gap));
+  EXPECT_EQ(acc.clippedChunks(), 2u);
+  EXPECT_EQ(acc.clippedSamples(), 4u);
+  std::vector<float> w(50);
+  acc.takeWindow(w.data());
+  EXPECT_EQ(w[2 * 17 + 1], -kClipLevel);  // frame 42 of frames 25..49: kept as it is
 }

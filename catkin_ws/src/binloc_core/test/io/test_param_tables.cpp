@@ -127,9 +127,9 @@ TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   // or renamed in a table would make a file that works refused.
   EXPECT_EQ(
       LikelihoodParams::table().names(),
-      (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window", "band_low_hz",
-                                "band_high_hz", "false_alarm_rate", "noise_adaptation", "initial_noise_variance",
-                                "max_peaks", "calibration_windows", "calibration_seed"}));
+      (std::vector<std::string>{"window_s", "frame_s", "hop_s", "interaural_alignment", "window", "band_low_hz",
+                                "band_high_hz", "max_clipped_fraction", "false_alarm_rate", "noise_adaptation",
+                                "initial_noise_variance", "max_peaks", "calibration_windows", "calibration_seed"}));
   EXPECT_EQ(FilterParams::table().names(), (std::vector<std::string>{"odometry_translation_variance",
                                                                      "odometry_rotation_variance",
                                                                      "source_motion_density",

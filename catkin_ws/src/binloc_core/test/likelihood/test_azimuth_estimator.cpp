@@ -147,7 +147,7 @@ TEST(AzimuthEstimator, MatchesBruteForceConcentratedLikelihood) {
   EXPECT_GT(d, 10);  // a source on the left: the right ear lags by ~20 samples
   const long left_shift = -static_cast<long>(std::floor(d / 2.0)), right_shift = d + left_shift;
 
-  const size_t n = p.frame_length, lo = static_cast<size_t>(std::ceil(p.band_low_hz * n / fs)),
+  const size_t n = est.frameLength(), lo = static_cast<size_t>(std::ceil(p.band_low_hz * n / fs)),
                hi = static_cast<size_t>(std::floor(p.band_high_hz * n / fs));
   double w2 = 0;
   for (size_t i = 0; i < n; ++i) w2 += std::pow(0.5 - 0.5 * std::cos(2 * kPi * i / n), 2);
@@ -158,7 +158,7 @@ TEST(AzimuthEstimator, MatchesBruteForceConcentratedLikelihood) {
     for (size_t t = 0; t < est.framesPerWindow(); ++t)
       for (size_t k = lo; k <= hi; ++k) {
         Eigen::Vector2cd y = Eigen::Vector2cd::Zero();
-        const long base = static_cast<long>(est.frameMargin() + t * p.hop);
+        const long base = static_cast<long>(est.frameMargin() + t * est.hop());
         for (size_t i = 0; i < n; ++i) {
           const double w = 0.5 - 0.5 * std::cos(2 * kPi * i / n);
           const std::complex<double> e = std::polar(1.0, -2 * kPi * double(k * i % n) / n);
@@ -185,8 +185,8 @@ TEST(AzimuthEstimator, NullLawIsGammaKForIndependentBins) {
   LikelihoodParams p;
   p.window = StftWindow::kRectangular;
   p.interaural_alignment = false;
-  p.frame_length = 1024;
-  p.hop = p.frame_length;
+  p.frame_s = 1024 / kemar().sampleRate();
+  p.hop_s = p.frame_s;
   AzimuthEstimator est(kemar(), kemar().sampleRate(), p);
   const double k = static_cast<double>(est.bins() * est.framesPerWindow());
   EXPECT_NEAR(est.fixedDirectionShape(), k, 1e-6);
@@ -313,13 +313,45 @@ TEST(AzimuthEstimator, ReportsBadSamplesWithoutPoisoningItsState) {
   EXPECT_TRUE(std::isfinite(est.process(x.data(), est.windowFrames()).noise_variance));
 }
 
+// Clipping (samples at full scale, clipping.h) up to max_clipped_fraction of the window is
+// analysed; one sample more and the window is refused as clipped, the noise estimate kept. A
+// sample beyond full scale (float audio over 1) counts, one just below it does not.
+TEST(AzimuthEstimator, RefusesAWindowWithMoreClippedSamplesThanItsParameterAllows) {
+  const double fs = kemar().sampleRate();
+  LikelihoodParams p;
+  p.max_clipped_fraction = 0.02;
+  AzimuthEstimator est(kemar(), fs, p);
+  BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 5));
+  std::vector<float> x(2 * est.windowFrames());
+  ren.render(at(deg2rad(40), 1.5), at(deg2rad(40), 1.5), x.data(), est.windowFrames());
+  ren.render(at(deg2rad(40), 1.5), at(deg2rad(40), 1.5), x.data(), est.windowFrames());
+  const double noise = est.process(x.data(), est.windowFrames()).noise_variance;
+  const size_t allowed = static_cast<size_t>(std::floor(0.02 * static_cast<double>(x.size())));
+  for (size_t i = 0; i < allowed; ++i) x[7 * i] = i % 2 ? 1.5f : -kClipLevel;
+  x[7 * allowed] = std::nextafter(kClipLevel, 0.0f);  // just below full scale: not clipped
+  const WindowResult& kept = est.process(x.data(), est.windowFrames());
+  EXPECT_TRUE(kept.valid);
+  EXPECT_FALSE(kept.clipped);
+  const double noise_kept = kept.noise_variance;
+  x[7 * allowed] = 1.0f;
+  const WindowResult& refused = est.process(x.data(), est.windowFrames());
+  EXPECT_FALSE(refused.valid);
+  EXPECT_TRUE(refused.clipped);
+  EXPECT_FALSE(refused.active);
+  EXPECT_TRUE(refused.peak_azimuth.empty());
+  EXPECT_DOUBLE_EQ(refused.noise_variance, noise_kept);
+  EXPECT_GT(noise, 0.0);
+  x[0] = NAN;  // bad numbers are named first: a window with both is not called clipped
+  EXPECT_FALSE(est.process(x.data(), est.windowFrames()).clipped);
+}
+
 // A window whose energy lies outside the analysis band (a DC offset, the fuzzer's find: as the
 // first window it set the noise variance to 0 and the likelihood to 0/0) carries no direction:
 // refused like silence, and the estimator goes on with finite numbers.
 TEST(AzimuthEstimator, RefusesAWindowWithNoEnergyInTheBand) {
   const double fs = kemar().sampleRate();
   AzimuthEstimator est(kemar(), fs);
-  std::vector<float> dc(2 * est.windowFrames(), -1.0f);
+  std::vector<float> dc(2 * est.windowFrames(), -0.5f);
   const WindowResult& r = est.process(dc.data(), est.windowFrames());
   EXPECT_FALSE(r.valid);
   EXPECT_FALSE(r.active);
@@ -339,10 +371,11 @@ TEST(AzimuthEstimator, FullBandIsClippedToComplexBins) {
   p.band_low_hz = 0.0;
   p.band_high_hz = fs / 2;
   p.calibration_windows = 100;
-  p.frame_length = p.hop = kemar().taps();  // one short frame: 255 band bins keep this quick
+  p.frame_s = p.hop_s = kemar().taps() / fs;  // one short frame: 255 band bins keep this quick
   p.window_s = 0.0125;
   AzimuthEstimator est(kemar(), fs, p);
-  EXPECT_EQ(est.bins(), p.frame_length / 2 - 1);
+  EXPECT_EQ(est.frameLength(), kemar().taps());
+  EXPECT_EQ(est.bins(), est.frameLength() / 2 - 1);
   std::vector<float> x(2 * est.windowFrames());
   std::mt19937 rng(3);
   std::normal_distribution<float> normal(0.0f, 0.01f);

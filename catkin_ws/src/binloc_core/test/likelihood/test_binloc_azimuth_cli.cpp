@@ -114,8 +114,8 @@ TEST(BinlocAzimuthCli, BadInputGivesAOneLineReasonAndNonZeroExit) {
   std::ofstream(params) << "likelihood:\n  band_low_hz: 500\n  bandhigh_hz: 1500\n";
   expectFailure("--wav " + stereo_wav + " --out " + out + " --params " + params, "unknown key 'bandhigh_hz'");
 
-  expectFailure("--wav " + stereo_wav, "--wav and --out are required", 2);
-  expectFailure("--wav " + stereo_wav + " --out " + out + " --bogus 1", "unknown argument", 2);
+  expectFailure("--wav " + stereo_wav, "--out is required", 2);
+  expectFailure("--wav " + stereo_wav + " --out " + out + " --bogus 1", "--bogus", 2);
   for (const std::string& f : {text, mono_wav, empty_wav, stereo_wav, params, out}) std::remove(f.c_str());
 }
 

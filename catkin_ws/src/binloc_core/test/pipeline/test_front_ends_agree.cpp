@@ -38,8 +38,8 @@ constexpr int kWindows = 80;      // 5 s
 LikelihoodParams likelihoodParams() {
   LikelihoodParams p;
   p.window_s = kWindow / kRate;
-  p.frame_length = 512;
-  p.hop = 256;
+  p.frame_s = 512 / kRate;
+  p.hop_s = 256 / kRate;
   return p;
 }
 

@@ -4,6 +4,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include "binloc/common/gaussian_mixture.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
+#include "binloc/likelihood/clipping.h"
 #include "recording.h"
 
 using namespace binloc;
@@ -72,6 +74,23 @@ const Files& files() {
   return f;
 }
 
+// The rows of EST.csv after its header, each field as text.
+std::vector<std::vector<std::string>> estimateRows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    std::string field;
+    while (std::getline(s, field, ',')) fields.push_back(field);
+    fields.resize(10);  // getline drops a trailing empty field
+    rows.push_back(fields);
+  }
+  return rows;
+}
+
 bool oneLine(const std::string& s) { return !s.empty() && s.find('\n') == s.size() - 1; }
 
 }  // namespace
@@ -103,6 +122,51 @@ TEST(ReplayCli, WritesOneRowPerFilterStep) {
   cov << last[3], last[4], last[4], last[5];
   EXPECT_NEAR(last[6], entropy(cov), 1e-9);
   EXPECT_GE(last[7], 1.0);
+}
+
+// A 16 kHz recording (a common card rate, below the HRTF's 44.1 kHz): the frames in seconds
+// fit its 800-frame windows and the final estimate is as good as at 48 kHz.
+TEST(ReplayCli, ReplaysA16kHzRecording) {
+  const std::string wav = kDir + "replay_16k.wav", out = kDir + "replay_est_16k.csv";
+  writeWav(wav, resample(readWav(files().wav), 16000.0), WavFormat::kInt16);
+  const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = estimateRows(out);
+  ASSERT_EQ(rows.size(), 60u);  // 3 s of 50 ms windows
+  const auto& last = rows.back();
+  ASSERT_FALSE(last[8].empty());
+  EXPECT_LT(
+      std::abs(angleDiff(std::atan2(std::stod(last[9]), std::stod(last[8])), std::atan2(kSource.y(), kSource.x()))),
+      deg2rad(2.0));
+}
+
+// The recording amplified until 60 % of its samples are clipped (a card driven into its rails):
+// every window is refused as clipped, the filter never starts, and stderr says so with the share
+// of clipped samples. (With likelihood.max_clipped_fraction 1 this one ends 1.7 deg off: hard
+// clipping keeps the zero crossings and so much of the interaural phase, but not the level
+// difference; the 60 %-clipped recording ended 62 deg off, with no word.)
+TEST(ReplayCli, RefusesAMostlyClippedRecordingAndSaysSo) {
+  AudioBuffer audio = readWav(files().wav);
+  std::vector<float> magnitude(audio.samples.size());
+  std::transform(audio.samples.begin(), audio.samples.end(), magnitude.begin(), [](float x) { return std::abs(x); });
+  std::nth_element(magnitude.begin(), magnitude.begin() + magnitude.size() * 2 / 5, magnitude.end());
+  const float gain = kClipLevel / magnitude[magnitude.size() * 2 / 5];
+  for (float& x : audio.samples) x = std::clamp(gain * x, -1.0f, 1.0f);
+  const auto clipped =
+      std::count_if(audio.samples.begin(), audio.samples.end(), [](float x) { return std::abs(x) >= kClipLevel; });
+  ASSERT_NEAR(static_cast<double>(clipped) / static_cast<double>(audio.samples.size()), 0.6, 1e-3);
+  const std::string wav = kDir + "replay_clipped.wav", out = kDir + "replay_est_clipped.csv";
+  writeWav(wav, audio, WavFormat::kFloat32);
+  const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("60 windows; refused 0 with NaN/Inf samples, 60 clipped, 0 silent; " + std::to_string(clipped) +
+                       " clipped samples (6"),
+            std::string::npos)
+      << r.err;
+  const auto rows = estimateRows(out);
+  ASSERT_EQ(rows.size(), 60u);
+  for (const auto& row : rows)
+    for (size_t f = 1; f < row.size(); ++f) EXPECT_TRUE(row[f].empty()) << "t = " << row[0];
 }
 
 TEST(ReplayCli, EmptyFieldsBeforeInitialisation) {
@@ -137,7 +201,8 @@ TEST(ReplayCli, SkipsBadNumbersAndSaysSo) {
   const Result r = replay("--wav " + wav + " --trajectory " + files().trajectory + " --out " + out);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.err,
-            "binloc_replay: 60 windows; refused 3 with NaN/Inf samples, 3 silent; filter health: "
+            "binloc_replay: 60 windows; refused 3 with NaN/Inf samples, 0 clipped, 3 silent; 0 clipped samples (0 %); "
+            "filter health: "
             "invalid_likelihood_points 0, rejected_components 0, rejected_motions 0, failed_innovations 0, "
             "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0\n");
   std::ifstream in(out);

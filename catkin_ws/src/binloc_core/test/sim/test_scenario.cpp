@@ -35,7 +35,7 @@ TEST(Scenario, ShippedExamplesLoad) {
   EXPECT_DOUBLE_EQ(paper.source.range_min, 1.0);
   EXPECT_DOUBLE_EQ(paper.snr_db, 20.0);
   EXPECT_EQ(paper.signal.kind, SignalKind::kBandNoise);
-  EXPECT_EQ(paper.likelihood.frame_length, 512u);
+  EXPECT_DOUBLE_EQ(paper.likelihood.frame_s, 0.032);
   EXPECT_DOUBLE_EQ(paper.controller.limits.max_linear_speed, 0.3);
   const Scenario diff = loadScenario(scenario("intermittent_differential.yaml"));
   EXPECT_TRUE(diff.kinematics.differential);

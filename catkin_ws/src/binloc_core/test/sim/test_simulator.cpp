@@ -5,6 +5,8 @@
 #include <cmath>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "binloc/sim/simulator.h"
 
 using namespace binloc;
@@ -104,12 +106,24 @@ TEST(Simulator, RejectsAnUnknownStrategy) {
   }
 }
 
-TEST(Simulator, SummaryJsonIsOneLine) {
+TEST(Simulator, SummaryJsonIsOneLineThatReadsBackWithNullForNaN) {
   Summary s;
   s.strategy = "static";
   s.time_to_5deg_s = NAN;
+  s.final_entropy = -4.25;
   const std::string j = summaryJson(s);
   EXPECT_EQ(j.find('\n'), std::string::npos);
-  EXPECT_NE(j.find("\"time_to_5deg_s\": null"), std::string::npos);
-  EXPECT_NE(j.find("\"front_back_correct\": false"), std::string::npos);
+  const nlohmann::json back = nlohmann::json::parse(j);
+  EXPECT_TRUE(back.at("time_to_5deg_s").is_null());
+  EXPECT_EQ(back.at("front_back_correct"), false);
+  EXPECT_EQ(back.at("strategy"), "static");
+  EXPECT_EQ(back.at("final_entropy"), -4.25);
+}
+
+// A scenario name is the user's text: quotes, a backslash and a control character stay a string.
+TEST(Simulator, SummaryJsonEscapesTheScenarioName) {
+  Summary s;
+  s.scenario = "room \"B\" \\ north\tside";
+  const nlohmann::json back = nlohmann::json::parse(summaryJson(s));
+  EXPECT_EQ(back.at("scenario").get<std::string>(), s.scenario);
 }

@@ -1,77 +1,43 @@
 // binloc_azimuth --wav IN.wav --out AZ.csv [--hrtf FILE.sofa] [--params FILE.yaml]
 //
 // Stage 1 offline: the azimuth pseudo-likelihood of each analysis window of a binaural
-// recording (channel 0 = left ear). Writes AZ.csv with the header
-//   t,azimuth_deg,peak2_deg,active,statistic
-// one row per window: t = end of the window in seconds from the first sample (the time at
-// which the result is available), azimuth_deg = best azimuth in the head frame (0 ahead, +90
-// left, (-180, 180]), peak2_deg = the second likelihood peak (empty if none), active = 0/1,
-// statistic = the activity statistic. Windows with non-finite or all-zero samples give empty
-// azimuth fields and active 0. The WAV is resampled to the HRTF's rate when they differ.
-// The optional YAML file's `likelihood:` section sets LikelihoodParams (same key names).
-// Exit status: 0 on success, 1 on bad input (one-line reason on stderr), 2 on bad usage.
+// recording (channel 0 = left ear), at the recording's own rate (the HRIRs are brought to it).
+// The CSV columns and the exit statuses are in kColumns and --help.
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
 
-#include "binloc/rt/angles.h"
 #include "binloc/hrtf/hrtf_set.h"
-#include "binloc/io/resample.h"
+#include "binloc/io/cli.h"
 #include "binloc/io/wav.h"
 #include "binloc/io/yaml_params.h"
 #include "binloc/likelihood/azimuth_estimator.h"
+#include "binloc/rt/angles.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: binloc_azimuth --wav IN.wav --out AZ.csv [--hrtf FILE.sofa] [--params FILE.yaml]";
+constexpr const char* kColumns =
+    "Writes AZ.csv with the header\n  t,azimuth_deg,peak2_deg,active,statistic\none row per window: t = end of the "
+    "window in s from the first sample (when the result is available), azimuth_deg = best azimuth in the head frame "
+    "(0 ahead, +90 left, (-180, 180]), peak2_deg = the second likelihood peak (empty if none), active = 0/1, "
+    "statistic = the activity statistic. Windows stage 1 refuses (NaN/Inf, clipped or all-zero samples) give empty "
+    "azimuth fields and active 0.\n";
 
 struct Options {
   std::string wav, out, hrtf = binloc::kDefaultSofaPath, params;
 };
 
-bool parse(int argc, char** argv, Options& o, std::string& error) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if (arg == "-h" || arg == "--help") {
-      error.clear();
-      return false;
-    }
-    std::string* target = arg == "--wav"      ? &o.wav
-                          : arg == "--out"    ? &o.out
-                          : arg == "--hrtf"   ? &o.hrtf
-                          : arg == "--params" ? &o.params
-                                              : nullptr;
-    if (!target) {
-      error = "unknown argument '" + arg + "'";
-      return false;
-    }
-    if (i + 1 >= argc) {
-      error = arg + " needs a value";
-      return false;
-    }
-    *target = argv[++i];
-  }
-  if (o.wav.empty() || o.out.empty()) {
-    error = "--wav and --out are required";
-    return false;
-  }
-  return true;
-}
-
 int run(const Options& o) {
   const binloc::LikelihoodParams params =
       o.params.empty() ? binloc::LikelihoodParams{}
                        : binloc::paramsFromYaml<binloc::LikelihoodParams>(binloc::loadYamlFile(o.params)["likelihood"]);
-  binloc::AudioBuffer audio = binloc::readWav(o.wav);
+  const binloc::AudioBuffer audio = binloc::readWav(o.wav);
   if (audio.channels != 2)
     throw std::runtime_error(o.wav + ": need 2 channels (0 = left ear, 1 = right ear), file has " +
                              std::to_string(audio.channels));
-  const binloc::HrtfSet hrtf = binloc::HrtfSet::load(o.hrtf);
-  if (audio.sample_rate != hrtf.sampleRate()) audio = binloc::resample(audio, hrtf.sampleRate());
+  const binloc::HrtfSet hrtf = binloc::HrtfSet::load(o.hrtf, 1.0, audio.sample_rate);
   binloc::AzimuthEstimator estimator(hrtf, hrtf.sampleRate(), params);
   const size_t window = estimator.windowFrames();
   if (audio.frames() < window)
@@ -102,20 +68,21 @@ int run(const Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  Options options;
-  std::string error;
-  if (!parse(argc, argv, options, error)) {
-    if (error.empty()) {
-      std::cout << kUsage << "\n";
-      return 0;
-    }
-    std::cerr << "binloc_azimuth: " << error << "\n" << kUsage << "\n";
-    return 2;
-  }
+  namespace cli = binloc::cli;
+  Options o;
+  CLI::App app{"Stage 1 offline: the azimuth pseudo-likelihood of each analysis window of a binaural recording.",
+               "binloc_azimuth"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--wav", o.wav, "the recording, 2 channels (0 = left ear), any rate")->required();
+  app.add_option("--out", o.out, "AZ.csv to write")->required();
+  app.add_option("--hrtf", o.hrtf, "the HRTF (SOFA), brought to the recording's rate");
+  app.add_option("--params", o.params, "parameter file: its likelihood section sets stage 1");
+  app.footer(std::string(kColumns) + cli::exitStatuses("unreadable or unfit WAV, HRTF or parameter file"));
+  if (const int status = cli::parse(&app, argc, argv); status >= 0) return status;
   try {
-    return run(options);
+    return run(o);
   } catch (const std::exception& e) {
     std::cerr << "binloc_azimuth: " << e.what() << "\n";
-    return 1;
+    return cli::kBadInput;
   }
 }

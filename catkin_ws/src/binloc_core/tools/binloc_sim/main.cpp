@@ -5,11 +5,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "binloc/io/cli.h"
 #include "binloc/sim/scenario.h"
 #include "binloc/sim/simulator.h"
 
@@ -17,13 +17,14 @@ using namespace binloc;
 
 namespace {
 
-const char* kUsage =
-    "usage: binloc_sim --scenario FILE.yaml --strategy NAME --seed N --out RUN.csv [--hypotheses HYP.csv]\n"
-    "  NAME: static | rotation | circular | info_gradient | info_horizon";
+constexpr const char* kRunColumns =
+    "t,head_x,head_y,head_yaw,neck,source_x_head,source_y_head,active,hypotheses,x_head,y_head,cov_xx,cov_xy,cov_yy,"
+    "entropy,x_world,y_world,azimuth_error_deg,range_error_m,front_back_correct,cmd_vx,cmd_vy,cmd_wz,cmd_neck";
+constexpr const char* kHypothesisColumns = "t,index,weight,x_world,y_world,cov_xx,cov_xy,cov_yy";
 
 [[noreturn]] void fail(const std::string& message) {
   std::cerr << "binloc_sim: " << message << "\n";
-  std::exit(1);
+  std::exit(cli::kBadInput);
 }
 
 std::string csvNumber(double v) {
@@ -38,47 +39,36 @@ std::string csvNumber(double v) {
 int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   std::string scenario_path, strategy, out_path, hyp_path;
-  long long seed = -1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "-h" || a == "--help") {
-      std::cout << kUsage << "\n";
-      return 0;
-    }
-    if (i + 1 >= argc) fail("option " + a + " needs a value\n" + kUsage);
-    const std::string v = argv[++i];
-    if (a == "--scenario")
-      scenario_path = v;
-    else if (a == "--strategy")
-      strategy = v;
-    else if (a == "--out")
-      out_path = v;
-    else if (a == "--hypotheses")
-      hyp_path = v;
-    else if (a == "--seed") {
-      char* end = nullptr;
-      seed = std::strtoll(v.c_str(), &end, 10);
-      if (*end != '\0' || seed < 0) fail("--seed: '" + v + "' is not a non-negative integer");
-    } else
-      fail("unknown option " + a + "\n" + kUsage);
-  }
-  if (scenario_path.empty() || strategy.empty() || out_path.empty() || seed < 0)
-    fail(std::string("--scenario, --strategy, --seed and --out are required\n") + kUsage);
+  std::uint64_t seed = 0;
+  CLI::App app{"Closed-loop offline simulation: renderer, stages 1 to 3, the head's and the base's kinematics.",
+               "binloc_sim"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--scenario", scenario_path, "scenario YAML (scenarios/paper.yaml: the paper's condition)")
+      ->required();
+  app.add_option("--strategy", strategy, "static | rotation | circular | info_gradient | info_horizon")->required();
+  app.add_option("--seed", seed, "seed of the run (source placement, noise, odometry)")->required();
+  app.add_option("--out", out_path, "RUN.csv to write: one row per filter step")->required();
+  app.add_option("--hypotheses", hyp_path, "HYP.csv to write: every hypothesis of every step, in the world");
+  app.footer(std::string("Writes RUN.csv with the header\n  ") + kRunColumns +
+             "\n(SI units, angles in rad except *_deg; empty fields before the filter is initialised), "
+             "HYP.csv with\n  " +
+             kHypothesisColumns +
+             "\nand prints a one-line JSON summary on stdout (final errors, time to 5 deg, entropy, wall time).\n" +
+             cli::exitStatuses("unreadable scenario, or an output that cannot be written"));
+  if (const int status = cli::parse(&app, argc, argv); status >= 0) return status;
 
   try {
     const Scenario scenario = loadScenario(scenario_path);
-    Simulator sim(scenario, strategy, static_cast<uint64_t>(seed));
+    Simulator sim(scenario, strategy, seed);
     const std::size_t yaw = yawJoint(scenario.controller.joints);  // the CSV's neck
     std::ofstream out(out_path);
     if (!out) fail("cannot write " + out_path);
-    out << "t,head_x,head_y,head_yaw,neck,source_x_head,source_y_head,active,hypotheses,x_head,y_head,cov_xx,"
-           "cov_xy,cov_yy,entropy,x_world,y_world,azimuth_error_deg,range_error_m,front_back_correct,cmd_vx,cmd_vy,"
-           "cmd_wz,cmd_neck\n";
+    out << kRunColumns << '\n';
     std::ofstream hyp;
     if (!hyp_path.empty()) {
       hyp.open(hyp_path);
       if (!hyp) fail("cannot write " + hyp_path);
-      hyp << "t,index,weight,x_world,y_world,cov_xx,cov_xy,cov_yy\n";
+      hyp << kHypothesisColumns << '\n';
     }
     const Summary s = sim.run([&](const StepRecord& r, const GmSrUkf& filter) {
       const bool ok = r.initialised;

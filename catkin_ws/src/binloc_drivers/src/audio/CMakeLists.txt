@@ -32,7 +32,7 @@ catkin_add_env_hooks(50.binloc_fake_audio SHELLS sh DIRECTORY ${PROJECT_SOURCE_D
 
 # Producer tool: writes test patterns into the fake card, injects faults, checks raw captures.
 add_executable(binloc_fake_audio_feeder ${PROJECT_SOURCE_DIR}/src/audio/fake_audio_feeder_main.cpp)
-target_link_libraries(binloc_fake_audio_feeder binloc_audio)
+target_link_libraries(binloc_fake_audio_feeder binloc_audio binloc_drivers_cli)
 
 # Nodelets: AudioCaptureNodelet (ALSA -> BinauralAudio), FakeAudioNodelet (renderer -> fake card).
 find_package(Eigen3 REQUIRED NO_MODULE)

@@ -10,10 +10,10 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <map>
 #include <string>
 #include <vector>
 
+#include "binloc/io/cli.h"
 #include "binloc/rt/clock.h"
 #include "binloc_drivers/audio/fake_audio_device.h"
 #include "binloc_drivers/audio/test_pattern.h"
@@ -24,12 +24,6 @@ using namespace binloc_drivers::audio;
 
 std::atomic<bool> g_stop{false};
 void onSignal(int) { g_stop = true; }
-
-const char* kUsage =
-    "usage: binloc_fake_audio_feeder [--shm /name] [--format S16_LE|S32_LE|FLOAT_LE] [--rate HZ]\n"
-    "         [--channels N] [--signal pattern|silence] [--lead-ms MS] [--duration S]\n"
-    "         [--stall-at S --stall-for S] [--gap-at S --gap-for S] [--suspend-at S --suspend-for S]\n"
-    "       binloc_fake_audio_feeder --check-raw FILE [--format F] [--channels N]\n";
 
 struct Event {
   double at = -1.0, duration = 0.0;
@@ -76,57 +70,53 @@ int checkRaw(const std::string& path, SampleFormat format, uint32_t channels) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::map<std::string, std::string> opt = {
-      {"--shm", "/binloc_fake_audio"}, {"--format", "S16_LE"}, {"--rate", "44100"}, {"--channels", "2"},
-      {"--signal", "pattern"},         {"--lead-ms", "20"},    {"--duration", "0"}};
-  const std::vector<std::string> known = {"--shm",     "--format",     "--rate",        "--channels",  "--signal",
-                                          "--lead-ms", "--duration",   "--stall-at",    "--stall-for", "--gap-at",
-                                          "--gap-for", "--suspend-at", "--suspend-for", "--check-raw"};
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a.rfind("__", 0) == 0) continue;  // roslaunch's __name:=, __log:=
-    if (a == "--help" || a == "-h") {
-      fputs(kUsage, stdout);
-      return 0;
-    }
-    bool ok = false;
-    for (const std::string& k : known) ok = ok || a == k;
-    if (!ok || i + 1 >= argc) {
-      fprintf(stderr, "binloc_fake_audio_feeder: unknown option or missing value: %s\n%s", a.c_str(), kUsage);
-      return 2;
-    }
-    opt[a] = argv[++i];
-  }
-  SampleFormat format{};
-  if (!parseFormat(opt["--format"], &format)) {
-    fprintf(stderr, "binloc_fake_audio_feeder: format %s is not one of %s\n", opt["--format"].c_str(),
-            supportedFormatNames().c_str());
-    return 2;
-  }
-  const auto channels = static_cast<uint32_t>(std::atoi(opt["--channels"].c_str()));
-  if (opt.count("--check-raw")) return checkRaw(opt["--check-raw"], format, channels);
-
-  const bool silence = opt["--signal"] == "silence";
-  if (!silence && opt["--signal"] != "pattern") {
-    fprintf(stderr, "binloc_fake_audio_feeder: --signal must be pattern or silence\n");
-    return 2;
-  }
-  auto event = [&](const char* at, const char* duration) {
-    Event e;
-    if (opt.count(at)) e.at = std::atof(opt[at].c_str());
-    if (opt.count(duration)) e.duration = std::atof(opt[duration].c_str());
-    return e;
-  };
-  Event stall = event("--stall-at", "--stall-for"), gap = event("--gap-at", "--gap-for"),
-        suspend = event("--suspend-at", "--suspend-for");
-  const double duration = std::atof(opt["--duration"].c_str());
-  const double lead_s = std::atof(opt["--lead-ms"].c_str()) / 1000.0;
-
+  namespace cli = binloc::cli;
   FakeAudioConfig config;
-  config.shm_name = opt["--shm"];
+  config.shm_name = "/binloc_fake_audio";
+  config.rate = 44100;
+  config.channels = 2;
+  std::string format_name = "S16_LE", signal = "pattern", check_raw;
+  double lead_ms = 20.0, duration = 0.0;
+  Event stall, gap, suspend;
+  CLI::App app{
+      "Feeds the fake sound card (binloc_fake) in real time with the test pattern or silence, with faults "
+      "on request; or checks a raw capture (arecord -t raw) against the pattern.",
+      "binloc_fake_audio_feeder"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--shm", config.shm_name, "the fake card's shared-memory ring");
+  app.add_option("--format", format_name, "sample format: " + supportedFormatNames());
+  app.add_option("--rate", config.rate, "Hz");
+  app.add_option("--channels", config.channels, "channels per frame");
+  app.add_option("--signal", signal, "what is fed")->check(CLI::IsMember({"pattern", "silence"}));
+  app.add_option("--lead-ms", lead_ms, "ms written ahead of the card's clock");
+  app.add_option("--duration", duration, "s to feed; 0: until SIGINT or SIGTERM");
+  const std::string never = " (negative: never)";
+  app.add_option("--stall-at", stall.at, "s: the producer stalls (the card overruns)" + never);
+  app.add_option("--stall-for", stall.duration, "s the stall lasts");
+  app.add_option("--gap-at", gap.at, "s: the producer stops feeding" + never);
+  app.add_option("--gap-for", gap.duration, "s the gap lasts");
+  app.add_option("--suspend-at", suspend.at, "s: the card suspends" + never);
+  app.add_option("--suspend-for", suspend.duration, "s the suspension lasts");
+  app.add_option("--check-raw", check_raw, "check this raw capture instead of feeding (with --format, --channels)");
+  app.footer(
+      "Arguments of the form __name:=... (roslaunch's) are ignored, so it runs as a ROS node.\n"
+      "Exit status: 0 on success (--check-raw: the capture is the contiguous pattern); 1 when the card cannot "
+      "be created or the capture is not the pattern; 2 on bad usage (named on stderr) or an unreadable "
+      "--check-raw file.");
+  std::vector<char*> args;  // without roslaunch's arguments
+  for (int i = 0; i < argc; ++i)
+    if (i == 0 || std::strncmp(argv[i], "__", 2) != 0) args.push_back(argv[i]);
+  if (const int status = cli::parse(&app, static_cast<int>(args.size()), args.data()); status >= 0) return status;
+  SampleFormat format{};
+  if (!parseFormat(format_name, &format))
+    return cli::usageError(app, "--format " + format_name + " is not one of " + supportedFormatNames());
   config.format = format;
-  config.rate = static_cast<uint32_t>(std::atoi(opt["--rate"].c_str()));
-  config.channels = channels;
+  const uint32_t channels = config.channels;
+  if (!check_raw.empty()) return checkRaw(check_raw, format, channels);
+
+  const bool silence = signal == "silence";
+  const double lead_s = lead_ms / 1000.0;
+
   try {
     FakeAudioDevice device(config);
     std::signal(SIGINT, onSignal);

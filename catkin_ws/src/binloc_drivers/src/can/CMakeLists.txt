@@ -19,9 +19,9 @@ target_link_libraries(binloc_canopen binloc_can_bus)
 
 # Standalone executables named as in the design; on PATH after sourcing the workspace.
 add_executable(binloc_can_bus_cli ${CAN_DIR}/tools/binloc_can_bus_main.cpp)
-target_link_libraries(binloc_can_bus_cli binloc_can_bus)
+target_link_libraries(binloc_can_bus_cli binloc_can_bus binloc_drivers_cli)
 add_executable(binloc_can_sim_cli ${CAN_DIR}/tools/binloc_can_sim_main.cpp)
-target_link_libraries(binloc_can_sim_cli binloc_canopen)
+target_link_libraries(binloc_can_sim_cli binloc_canopen binloc_drivers_cli)
 set_target_properties(binloc_can_bus_cli PROPERTIES OUTPUT_NAME binloc_can_bus
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 set_target_properties(binloc_can_sim_cli PROPERTIES OUTPUT_NAME binloc_can_sim
@@ -40,7 +40,7 @@ add_dependencies(binloc_can_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Whole-run benchmark: command-to-frame latency and SYNC period jitter.
 add_executable(binloc_can_bench ${PROJECT_SOURCE_DIR}/bench/can_latency_jitter.cpp)
-target_link_libraries(binloc_can_bench binloc_canopen binloc_rt)
+target_link_libraries(binloc_can_bench binloc_canopen binloc_rt binloc_drivers_cli)
 set_target_properties(binloc_can_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 
 if(CATKIN_ENABLE_TESTING)
@@ -79,6 +79,15 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_can_cli PRIVATE
     BINLOC_CAN_BUS_EXE="$<TARGET_FILE:binloc_can_bus_cli>" BINLOC_CAN_SIM_EXE="$<TARGET_FILE:binloc_can_sim_cli>")
   add_dependencies(test_can_cli binloc_can_bus_cli binloc_can_sim_cli)
+  # Every executable's command line (the audio feeder's too).
+  catkin_add_gtest(test_driver_tools_cli ${PROJECT_SOURCE_DIR}/test/tools/test_driver_tools_cli.cpp)
+  target_link_libraries(test_driver_tools_cli gtest_main)
+  target_compile_definitions(test_driver_tools_cli PRIVATE
+    BINLOC_CAN_BUS_EXE="$<TARGET_FILE:binloc_can_bus_cli>" BINLOC_CAN_SIM_EXE="$<TARGET_FILE:binloc_can_sim_cli>"
+    BINLOC_CAN_BENCH_EXE="$<TARGET_FILE:binloc_can_bench>"
+    BINLOC_FAKE_AUDIO_FEEDER_EXE="$<TARGET_FILE:binloc_fake_audio_feeder>"
+    BINLOC_DRIVERS_PACKAGE_XML="${PROJECT_SOURCE_DIR}/package.xml")
+  add_dependencies(test_driver_tools_cli binloc_can_bus_cli binloc_can_sim_cli binloc_can_bench binloc_fake_audio_feeder)
 
   find_package(rostest REQUIRED)
   add_rostest(${CAN_TEST}/can_neck_motion.test)

@@ -3,7 +3,8 @@
 // the periodic path, and the accumulator that turns the chunk stream into analysis windows
 // while checking its continuity (a jump of first_sample_index or a rise of the xrun count is
 // a lost-samples event, e_audio_gap) and its numbers (NaN or Inf samples are counted, kept
-// as they are, and mark the windows holding them, which stage 1 then refuses to analyse).
+// as they are, and mark the windows holding them, which stage 1 then refuses to analyse;
+// clipped samples are counted too, and stage 1 refuses a window with too many of them).
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -55,6 +56,9 @@ class AudioAccumulator {
   /// Chunks that held at least one NaN or Inf sample, and those samples.
   std::uint64_t nonFiniteChunks() const { return nonfinite_chunks_; }
   std::uint64_t nonFiniteSamples() const { return nonfinite_samples_; }
+  /// Chunks that held at least one clipped sample (clipping.h), and those samples.
+  std::uint64_t clippedChunks() const { return clipped_chunks_; }
+  std::uint64_t clippedSamples() const { return clipped_samples_; }
 
  private:
   const double sample_rate_;
@@ -73,6 +77,7 @@ class AudioAccumulator {
   std::uint64_t nonfinite_end_ = 0;  // sample index just after the newest non-finite frame (0: none)
   bool last_window_nonfinite_ = false;
   std::uint64_t nonfinite_chunks_ = 0, nonfinite_samples_ = 0;
+  std::uint64_t clipped_chunks_ = 0, clipped_samples_ = 0;
 };
 
 }  // namespace component

@@ -179,6 +179,7 @@ class Component : private ActivityCodels {
   std::int64_t last_audio_ns_ = 0;
   std::uint64_t windows_ = 0, filter_steps_ = 0, tf_misses_ = 0, late_chunk_waits_ = 0;
   std::uint64_t nonfinite_windows_ = 0, silent_windows_ = 0, nonfinite_inputs_ = 0, posterior_rejections_ = 0;
+  std::uint64_t clipped_windows_ = 0;
   FilterHealth filter_health_;
   Exception last_gap_, last_tf_miss_, last_exception_;
   bool head_pose_known_ = false;

@@ -34,7 +34,7 @@ Status taskStatus(const StatePort& state, std::size_t task);
 /// pose or a neck fault (in that order); else OK.
 Status inputStatus(const StatePort& state);
 
-/// The bad numbers (non-finite or silent audio, non-finite poses, the filter's faults and the
+/// The bad numbers (non-finite, clipped or silent audio, non-finite poses, the filter's faults and the
 /// rejected posteriors): the counts are the record, the level says what arrived since the last
 /// report: ERROR when a posterior had to be thrown away (filter reset), WARN when bad numbers
 /// were skipped, else OK.

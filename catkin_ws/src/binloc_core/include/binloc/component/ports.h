@@ -36,7 +36,8 @@ struct LikelihoodPort {
   double best_azimuth = 0.0;
   std::size_t peak_count = 0;
   std::array<double, kMaxPeaks> peak_azimuth{}, peak_log_likelihood{};
-  bool valid = false;  // stage 1 analysed the window (false: non-finite samples or digital silence)
+  bool valid = false;    // stage 1 analysed the window (false: non-finite samples or digital silence)
+  bool clipped = false;  // refused: too many of its samples clipped (likelihood.max_clipped_fraction)
   bool active = false;
   double statistic = 0.0, threshold = 0.0, noise_variance = 0.0;
 };
@@ -113,7 +114,9 @@ struct StatePort {
   // Bad numbers, each detected, counted and skipped (issue 11):
   std::uint64_t nonfinite_chunks = 0, nonfinite_samples = 0;  // audio chunks holding NaN/Inf samples
   std::uint64_t nonfinite_windows = 0;                        // windows stage 1 refused: they held non-finite samples
-  std::uint64_t silent_windows = 0;        // windows stage 1 refused: digital silence, or nothing in its band
+  std::uint64_t silent_windows = 0;  // windows stage 1 refused: digital silence, or nothing in its band
+  std::uint64_t clipped_chunks = 0, clipped_samples = 0;  // audio chunks holding clipped samples (clipping.h)
+  std::uint64_t clipped_windows = 0;       // windows stage 1 refused: more than max_clipped_fraction clipped
   std::uint64_t nonfinite_inputs = 0;      // head poses or joint positions that were not finite: ignored
   std::uint64_t posterior_rejections = 0;  // non-finite posteriors: not published, filter reset
   FilterHealth filter;                     // the filter's own numerical faults

@@ -32,6 +32,7 @@
 #include <fftw3.h>
 
 #include "binloc/hrtf/hrtf_set.h"
+#include "binloc/likelihood/clipping.h"
 #include "binloc/likelihood/params.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -48,11 +49,13 @@ struct WindowResult {
   bool valid = false;                       ///< false: non-finite samples, a silent (all-zero) window, or no
                                             ///< energy in the analysis band (a DC offset alone); the
                                             ///< likelihood is then flat, no peaks, inactive, noise kept
-  bool active = false;                      ///< statistic > threshold: a source is present
-  double statistic = 0.0;                   ///< C(best azimuth) in units of the noise variance per bin, on the
-                                            ///< frame grid (before the interaural realignment)
-  double threshold = 0.0;                   ///< detection threshold on the statistic (false-alarm rate)
-  double noise_variance = 0.0;              ///< current noise variance per ear, sample units (after update)
+  /// Refused because more than max_clipped_fraction of its samples were clipped (valid false).
+  bool clipped = false;
+  bool active = false;          ///< statistic > threshold: a source is present
+  double statistic = 0.0;       ///< C(best azimuth) in units of the noise variance per bin, on the
+                                ///< frame grid (before the interaural realignment)
+  double threshold = 0.0;       ///< detection threshold on the statistic (false-alarm rate)
+  double noise_variance = 0.0;  ///< current noise variance per ear, sample units (after update)
   /// K_eff / K <= 1: the window and the overlap correlate the K (t,f) bins, which carry the
   /// information of K_eff independent ones (Satterthwaite dof of the fixed-direction law).
   /// log_likelihood * information_scale is the magnitude-adjusted (composite-likelihood)
@@ -78,6 +81,9 @@ class AzimuthEstimator {
   const WindowResult& process(const float* interleaved_stereo, size_t frames);
 
   size_t windowFrames() const { return window_frames_; }
+  /// STFT frame length and hop, samples: frame_s and hop_s rounded at the audio rate.
+  size_t frameLength() const { return frame_length_; }
+  size_t hop() const { return hop_; }
   size_t bins() const { return bin_hi_ - bin_lo_ + 1; }  ///< STFT bins in the band
   size_t framesPerWindow() const { return stft_frames_; }
   /// Start of the first frame in the window, samples (room for the interaural realignment).
@@ -108,11 +114,11 @@ class AzimuthEstimator {
 
   LikelihoodParams params_;
   double sample_rate_;
-  size_t window_frames_, stft_frames_, bin_lo_, bin_hi_;
+  size_t frame_length_, hop_, window_frames_, stft_frames_, bin_lo_, bin_hi_;
   double window_energy_;  ///< sum of squared window samples: noise variance per bin / per sample
   std::vector<double> window_;
-  double* frame_ = nullptr;           ///< fftw_malloc'd frame_length reals
-  fftw_complex* spectrum_ = nullptr;  ///< fftw_malloc'd frame_length/2+1 bins
+  double* frame_ = nullptr;           ///< fftw_malloc'd frame_length_ reals
+  fftw_complex* spectrum_ = nullptr;  ///< fftw_malloc'd frame_length_/2+1 bins
   fftw_plan plan_ = nullptr;
 
   // Per grid direction and band bin: residual weights |H_R|^2/|H|^2, |H_L|^2/|H|^2 and the

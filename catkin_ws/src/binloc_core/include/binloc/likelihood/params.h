@@ -12,18 +12,20 @@ enum class StftWindow { kHann, kRectangular };
 struct LikelihoodParams {
   /// Analysis window, s: one likelihood per window (0.05 s = the 20 Hz filter rate).
   double window_s = 0.05;
-  /// STFT frame length and hop, samples at the HRTF rate. Default at 44.1 kHz: two 35 ms Hann
-  /// frames overlapping by 39% that span the 50 ms window exactly (1536 + 669 = 2205). Long
-  /// frames matter: the model Y = H S per bin is exact only for frames much longer than the
+  /// STFT frame length and hop, s, rounded to whole samples at the audio rate (so one parameter
+  /// file serves a 16 kHz card and a 96 kHz one). Default: 1500 and 669 samples at 44.1 kHz, two
+  /// 34 ms Hann frames overlapping by 55% that span the 50 ms window (1500 + 669 + the alignment
+  /// margin below = 2205); every rate from 16 to 96 kHz rounds them to two frames in the window.
+  /// Long frames matter: the model Y = H S per bin is exact only for frames much longer than the
   /// interaural delay (the Hann window's slope weights a delay d by a relative error of about
   /// (pi d / N)^2, i.e. -26 dB for 0.45 ms at N = 1024); measured on rendered KEMAR sources the
   /// noise-free azimuth spread at 60 deg drops from 0.20 deg RMS (1024/512) to 0.15 deg.
-  size_t frame_length = 1500;
-  size_t hop = 669;
+  double frame_s = 1500.0 / 44100.0;
+  double hop_s = 669.0 / 44100.0;
   /// Realign the two ears' frames by the ITD of a first-pass best direction before the final
   /// likelihood (see AzimuthEstimator::realign); the frames then keep half the largest
-  /// ITD (~15 samples for KEMAR) free at each end of the window, hence 1500 + 669 + 2 x 15 +
-  /// slack = 2205.
+  /// ITD (~15 samples for KEMAR at 44.1 kHz) free at each end of the window, hence 1500 + 669 +
+  /// 2 x 15 + slack = 2205.
   bool interaural_alignment = true;
   StftWindow window = StftWindow::kHann;
   /// Analysis band, Hz. Default: the paper's source (white noise through a 1 kHz wide band-pass
@@ -32,6 +34,10 @@ struct LikelihoodParams {
   /// 300 to 3000 Hz gives sharper peaks at the cost of more noise-only bins.
   double band_low_hz = 500.0;
   double band_high_hz = 1500.0;
+  /// Largest fraction of a window's samples (both ears) that may be clipped (clipping.h); a
+  /// window with more is refused like one holding NaN or Inf: its interaural cues are the
+  /// clipping's. 1 accepts every window.
+  double max_clipped_fraction = 0.05;
   /// Probability that a noise-only window is declared active.
   double false_alarm_rate = 1e-3;
   /// Exponential forgetting factor of the noise variance, per inactive window (0 < a <= 1).

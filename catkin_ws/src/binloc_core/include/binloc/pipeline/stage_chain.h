@@ -41,6 +41,7 @@ namespace binloc {
 /// through them.
 struct RefusedWindows {
   size_t nonfinite = 0;  ///< holding a NaN or Inf sample
+  size_t clipped = 0;    ///< more than LikelihoodParams::max_clipped_fraction of its samples clipped
   size_t silent = 0;     ///< digital silence, or no energy in the analysis band (a DC offset alone)
 };
 

@@ -42,6 +42,9 @@ class Trajectory {
 /// is missing, the header is not exactly `t,x,y,yaw`, a row does not hold four numbers, or the
 /// times are not strictly increasing.
 Trajectory readTrajectoryCsv(const std::string& path);
+/// Writes TRAJ.csv losslessly (17 significant digits: readTrajectoryCsv gives back the same
+/// samples). Throws std::runtime_error "PATH: ..." when it cannot be written.
+void writeTrajectoryCsv(const std::string& path, const Trajectory& trajectory);
 
 /// Checks that the trajectory can drive the filter steps at `first_step` .. `last_step` seconds:
 /// samples at least every 1 / min_rate_hz seconds (5% allowance for time-stamp jitter) and a

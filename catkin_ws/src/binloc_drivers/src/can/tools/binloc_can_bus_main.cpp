@@ -9,54 +9,44 @@
 
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
 #include <string>
 #include <vector>
 
+#include "binloc/io/cli.h"
 #include "stdin_lines.h"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
-
-int usage(const char* why) {
-  std::fprintf(stderr,
-               "binloc_can_bus: %s\nusage: binloc_can_bus [--socket PATH] [--drop RATE] "
-               "[--delay-ms MS] [--seed N]\n",
-               why);
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = binloc::cli;
   std::string path = "/tmp/binloc_can.sock", drop = "0", delay = "0";
   unsigned seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) return usage(("missing value after " + a).c_str());
-    const std::string v = argv[++i];
-    if (a == "--socket")
-      path = v;
-    else if (a == "--drop")
-      drop = v;
-    else if (a == "--delay-ms")
-      delay = v;
-    else if (a == "--seed")
-      seed = static_cast<unsigned>(std::strtoul(v.c_str(), nullptr, 10));
-    else
-      return usage(("unknown option " + a).c_str());
-  }
+  CLI::App app{"The simulated CAN bus server: CAN nodes (binloc_can_sim, the nodelets) connect to sim:PATH.",
+               "binloc_can_bus"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--socket", path, "the Unix socket the nodes connect to");
+  app.add_option("--drop", drop, "fraction of frames dropped, 0..1");
+  app.add_option("--delay-ms", delay, "ms added to every frame's delivery");
+  app.add_option("--seed", seed, "seed of the drops");
+  app.footer(
+      "Faults at run time: one command per line on stdin (the grammar of the nodelet's ~inject):\n"
+      "  drop RATE | delay MS | clear | error CLASS [TARGET] | busoff MS [TARGET] (0: until restart) |\n"
+      "  restart [TARGET] | disconnect TARGET | status\n"
+      "each answered on stdout by one line 'ok REPLY' or 'error REPLY'. Runs until SIGINT or SIGTERM.\n" +
+      cli::exitStatuses("the socket cannot be served"));
+  if (const int status = cli::parse(&app, argc, argv); status >= 0) return status;
   binloc_drivers::can::SimCanBus bus(path, seed);
   std::string reply;
-  if (!bus.execute("drop " + drop, &reply) || !bus.execute("delay " + delay, &reply)) {
-    return usage(reply.c_str());
-  }
+  if (!bus.execute("drop " + drop, &reply) || !bus.execute("delay " + delay, &reply))
+    return cli::usageError(app, reply);
   try {
     bus.start();
   } catch (const binloc_drivers::can::CanBusError& e) {
     std::fprintf(stderr, "binloc_can_bus: %s\n", e.what());
-    return 1;
+    return cli::kBadInput;
   }
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

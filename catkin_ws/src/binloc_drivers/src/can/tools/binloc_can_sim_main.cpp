@@ -10,10 +10,10 @@
 
 #include <csignal>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
+#include "binloc/io/cli.h"
 #include "binloc/rt/clock.h"
 #include "stdin_lines.h"
 
@@ -21,46 +21,30 @@ namespace {
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
-int usage(const std::string& why) {
-  std::fprintf(stderr,
-               "binloc_can_sim: %s\nusage: binloc_can_sim --socket PATH --node-id N "
-               "[--initial-position RAD] [--counts-per-rev N] [--stop-min RAD] [--stop-max RAD]\n",
-               why.c_str());
-  return 2;
-}
-
 using binloc::rt::monotonicNowS;
 }  // namespace
 
 int main(int argc, char** argv) {
+  namespace cli = binloc::cli;
   using binloc_drivers::canopen::SimDrive;
   binloc_drivers::canopen::SimDriveConfig c;
   std::string socket = "/tmp/binloc_can.sock";
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (i + 1 >= argc) return usage("missing value after " + a);
-    const std::string v = argv[++i];
-    char* end = nullptr;
-    const double x = std::strtod(v.c_str(), &end);
-    const bool numeric = *end == '\0';
-    if (a == "--socket")
-      socket = v;
-    else if (!numeric)
-      return usage("not a number for " + a + ": " + v);
-    else if (a == "--node-id") {
-      if (x < 1 || x > 127) return usage("--node-id must be 1..127");
-      c.node_id = static_cast<uint8_t>(x);
-    } else if (a == "--initial-position")
-      c.initial_position = x;
-    else if (a == "--counts-per-rev")
-      c.counts_per_revolution = x;
-    else if (a == "--stop-min")
-      c.motor.stop_min = x;
-    else if (a == "--stop-max")
-      c.motor.stop_max = x;
-    else
-      return usage("unknown option " + a);
-  }
+  int node_id = c.node_id;
+  CLI::App app{"A simulated CiA 402 neck drive on the simulated CAN bus (binloc_can_bus).", "binloc_can_sim"};
+  cli::setUp(&app, BINLOC_VERSION);
+  app.add_option("--socket", socket, "the bus server's Unix socket (the drive reconnects when it goes away)");
+  app.add_option("--node-id", node_id, "CANopen node id")->check(CLI::Range(1, 127));
+  app.add_option("--initial-position", c.initial_position, "rad: the joint's true angle at power-on");
+  app.add_option("--counts-per-rev", c.counts_per_revolution, "encoder increments per joint revolution");
+  app.add_option("--stop-min", c.motor.stop_min, "rad: the lower mechanical end stop");
+  app.add_option("--stop-max", c.motor.stop_max, "rad: the upper mechanical end stop");
+  app.footer(
+      "Faults at run time, one per line on stdin: following-error | over-current | heartbeat-stop.\n"
+      "Runs until SIGINT or SIGTERM.\n"
+      "Exit status: 0 after SIGINT or SIGTERM (a missing bus is waited for, not an error); 2 on bad usage "
+      "(the option is named on stderr).");
+  if (const int status = cli::parse(&app, argc, argv); status >= 0) return status;
+  c.node_id = static_cast<uint8_t>(node_id);
   c.bus_url = "sim:" + socket;
   SimDrive drive(c);
   std::signal(SIGINT, onSignal);
