@@ -180,9 +180,9 @@ class ReplayBag(unittest.TestCase):
             last['x_world'], last['y_world'], truth[0], truth[1], error))
         self.assertLess(error, 0.1)
 
-    def assertRefused(self, args, *needles):
+    def assertRefused(self, args, *needles, status=1):
         p = replay(*(args + ['--out', self.path('E.csv')]))
-        self.assertEqual(p.returncode, 1, p.stderr)
+        self.assertEqual(p.returncode, status, p.stderr)
         self.assertEqual(len(p.stderr.strip().splitlines()), 1, p.stderr)
         for needle in needles:
             self.assertIn(needle, p.stderr)
@@ -197,7 +197,7 @@ class ReplayBag(unittest.TestCase):
         bag = os.path.join(FIXTURES, 'static.bag')
         self.assertRefused(['--bag', bag, '--audio-topic', '/mic'], 'no message on /mic')
         self.assertRefused(['--bag', bag, '--head-frame', 'ear'], 'no tf odom -> ear')
-        self.assertRefused(['--bag', bag, '--wav', 'x.wav'], '--bag replaces --wav')
+        self.assertRefused(['--bag', bag, '--wav', 'x.wav'], '--wav excludes --bag', status=2)  # bad usage
 
     def test_lost_samples(self):
         write_audio_bag(self.path('gap.bag'), [(44100.0, 0, 441), (44100.0, 441, 441), (44100.0, 1000, 441)])

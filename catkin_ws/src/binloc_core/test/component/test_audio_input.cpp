@@ -13,6 +13,7 @@
 #include "binloc/likelihood/clipping.h"
 
 using namespace binloc::component;
+using binloc::kClipLevel;
 
 namespace {
 constexpr double kRate = 1000.0;

@@ -11,6 +11,7 @@
 
 #include "binloc/rt/angles.h"
 #include "binloc/component/maths_pipeline.h"
+#include "binloc/likelihood/clipping.h"
 #include "binloc/likelihood/params.h"
 #include "rendered_feed.h"
 
@@ -44,7 +45,7 @@ struct Outcome {
   int posteriors = 0, nonfinite_posteriors = 0;
 };
 
-Outcome run(const HrtfSet& hrtf, bool faults) {
+Outcome run(const HrtfSet& hrtf, const RenderedFeed::Shape& faults) {
   MathsConfig config;
   config.sample_rate = RenderedFeed::kRate;
   Attributes attributes;
@@ -55,7 +56,7 @@ Outcome run(const HrtfSet& hrtf, bool faults) {
   Outcome r;
   std::uint64_t seq = 0;
   for (int c = 0; c < kCycles; ++c) {
-    feed.cycle(component, faults ? RenderedFeed::Shape(injectFaults) : nullptr);
+    feed.cycle(component, faults);
     const PosteriorPort& p = component.posteriorPort().front();
     if (p.header.seq == seq) continue;
     seq = p.header.seq;
@@ -75,8 +76,8 @@ Outcome run(const HrtfSet& hrtf, bool faults) {
 
 TEST(ComponentBadNumbers, RenderedAudioWithNaNInfAndSilenceStillConverges) {
   const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, RenderedFeed::kRate);
-  const Outcome clean = run(hrtf, false);
-  const Outcome faulty = run(hrtf, true);
+  const Outcome clean = run(hrtf, nullptr);
+  const Outcome faulty = run(hrtf, injectFaults);
 
   // The expected counts, from the schedule. Each cycle's window is the newest window_s of
   // audio: whole chunks, the last of them the cycle's fifth.
@@ -121,4 +122,28 @@ TEST(ComponentBadNumbers, RenderedAudioWithNaNInfAndSilenceStillConverges) {
   EXPECT_LT(clean.final_error, 0.15);
   EXPECT_LT(faulty.final_error, 0.15);
   EXPECT_TRUE(std::isfinite(faulty.final_entropy));
+}
+
+// Chunks 200 .. 239 (windows 40 .. 47) amplified 50 times into the rails: every sample counted as
+// clipped by its chunk, exactly those eight windows refused as clipped (not as silent or
+// non-finite), nothing reaching the filter, and the estimate converging as on the clean audio.
+TEST(ComponentBadNumbers, ClippedAudioIsCountedAndItsWindowsRefused) {
+  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, RenderedFeed::kRate);
+  std::uint64_t clipped_samples = 0;
+  const Outcome r = run(hrtf, [&clipped_samples](std::uint64_t n, float* x, int frames) {
+    if (n < 200 || n >= 240) return;
+    for (float* v = x; v < x + 2 * frames; ++v) {
+      *v = std::clamp(50.0f * *v, -1.0f, 1.0f);
+      clipped_samples += std::abs(*v) >= kClipLevel;
+    }
+  });
+  const StatePort& s = r.state;
+  EXPECT_EQ(s.clipped_chunks, 40u);
+  EXPECT_EQ(s.clipped_samples, clipped_samples);
+  EXPECT_GT(clipped_samples, 40u * 2 * RenderedFeed::kChunk / 2) << "most of them";
+  EXPECT_EQ(s.clipped_windows, 8u);
+  EXPECT_EQ(s.silent_windows + s.nonfinite_windows + s.nonfinite_chunks, 0u);
+  EXPECT_EQ(s.filter.total(), 0u);
+  EXPECT_EQ(r.nonfinite_posteriors, 0);
+  EXPECT_LT(r.final_error, 0.15);
 }

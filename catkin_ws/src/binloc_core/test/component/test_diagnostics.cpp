@@ -88,3 +88,20 @@ TEST(Diagnostics, BadNumbersWarnWhenSkippedSinceTheLastReportAndAreErrorsWhenAPo
   EXPECT_EQ(report.report(s).level, Level::kOk);
   EXPECT_EQ(BadNumberReport::total(s), 9u);
 }
+
+// Clipped audio is reported like NaN/Inf: its chunks and the windows refused for it warn, the
+// samples are shown but counted by their chunk.
+TEST(Diagnostics, ClippedAudioWarnsWithItsCounts) {
+  BadNumberReport report;
+  StatePort s;
+  report.report(s);
+  s.clipped_chunks = 2;
+  s.clipped_samples = 700;
+  s.clipped_windows = 3;
+  const Status clipped = report.report(s);
+  EXPECT_EQ(clipped.level, Level::kWarn);
+  EXPECT_EQ(clipped.message, "5 bad numbers skipped since the last report (5 in total)");
+  EXPECT_EQ(value(clipped, "clipped audio chunks"), "2");
+  EXPECT_EQ(value(clipped, "clipped audio samples"), "700");
+  EXPECT_EQ(value(clipped, "windows refused as clipped"), "3");
+}

@@ -40,6 +40,13 @@ inline int parse(CLI::App* app, int argc, char** argv) {
     return -1;
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app->exit(e);  // --help, --version
+    // An unknown option is the mistake to name, though CLI11 reports a missing required one first.
+    for (int i = 1; i < argc; ++i) {
+      const std::string arg = argv[i];
+      const std::string name = arg.substr(0, arg.find('='));
+      if (name.rfind("--", 0) == 0 && app->get_option_no_throw(name) == nullptr)
+        return usageError(*app, "unknown option " + name);
+    }
     return usageError(*app, e.what());
   }
 }
