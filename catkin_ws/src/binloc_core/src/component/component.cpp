@@ -213,7 +213,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
 
   LikelihoodPort& lik = likelihood_.back();
   pipeline_->estimate(window_.data(), lik);
-  // Stage 1 refuses a window of bad numbers or digital silence: it then carries no direction,
+  // Stage 1 refuses a window of bad numbers, clipping or digital silence: it then carries no direction,
   // and the filter below only predicts.
   if (!lik.valid)
     ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : lik.clipped ? clipped_windows_ : silent_windows_);
