@@ -24,7 +24,8 @@ import sys
 # Debian source packages the ROS-free core may read headers from or link: the toolchain, then
 # the libraries of README "Without ROS" (eigen3 ... googletest, benchmark for the benchmarks).
 ALLOWED_SOURCES = [r"glibc", r"gcc-\d+", r"linux", r"eigen3", r"fftw3", r"libsndfile", r"libsamplerate",
-                   r"yaml-cpp", r"libmysofa", r"boost\d+\.\d+", r"googletest", r"benchmark"]
+                   r"yaml-cpp", r"libmysofa", r"boost\d+\.\d+", r"googletest", r"benchmark", r"cli11",
+                   r"nlohmann-json3"]
 # The package's own ROS code: the nodelet shell and its rostests, and binloc_replay's bag reader.
 ROS_PARTS = ["ros/", "test/ros/", "tools/binloc_replay/bag_recording.cpp"]
 
