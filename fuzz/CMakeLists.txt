@@ -11,13 +11,18 @@ add_compile_options(${SANITIZE})
 add_link_options(${SANITIZE})
 
 set(WS ${CMAKE_CURRENT_SOURCE_DIR}/../catkin_ws/src)
-find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${WS}/binloc_core/src/*/*.cpp)
-add_library(fuzz_core STATIC ${CORE_SOURCES})
-target_include_directories(fuzz_core PUBLIC ${WS}/binloc_core/include /usr/include/eigen3)
-target_link_libraries(fuzz_core PUBLIC Eigen3::Eigen fftw3 mysofa sndfile samplerate yaml-cpp Threads::Threads)
+# The core's own plain-CMake build (the one `make test` checks without ROS), sanitised like
+# the harnesses: its module libraries, built only as far as the harnesses need them.
+set(BINLOC_ROS OFF CACHE BOOL "" FORCE)
+set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "" FORCE)
+set(CMAKE_DISABLE_FIND_PACKAGE_benchmark ON)
+add_subdirectory(${WS}/binloc_core core EXCLUDE_FROM_ALL)
+add_library(fuzz_core INTERFACE)
+target_link_libraries(fuzz_core INTERFACE binloc_io binloc_hrtf binloc_likelihood binloc_replay binloc_sim
+  binloc_component)
+target_include_directories(fuzz_core INTERFACE ${WS}/binloc_core/include)
 
 file(GLOB CAN_SOURCES CONFIGURE_DEPENDS ${WS}/binloc_drivers/src/can/bus/*.cpp ${WS}/binloc_drivers/src/can/canopen/*.cpp)
 add_library(fuzz_can STATIC ${CAN_SOURCES})

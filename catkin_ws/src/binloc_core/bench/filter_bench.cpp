@@ -73,7 +73,7 @@ void BM_ApproximateLikelihood(benchmark::State& state) {
   LikelihoodMixture out;
   const LikelihoodMixtureParams params;
   for (auto _ : state) {
-    approximateLikelihood(grid, ll, params, out);
+    approximateLikelihood(grid, ll, params, &out);
     benchmark::DoNotOptimize(out.count);
   }
 }

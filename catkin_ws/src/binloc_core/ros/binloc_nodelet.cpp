@@ -106,7 +106,7 @@ void BinlocNodelet::onInit() {
   pnh.param("lcm", lcm_mirror, true);
 
   try {
-    if (!setStrategyName(attributes, strategy, error)) throw std::invalid_argument(error);
+    if (!setStrategyName(attributes, strategy, &error)) throw std::invalid_argument(error);
     maths.control.strategy = attributes.strategy;
     component_ = std::make_unique<Component>(std::make_unique<MathsPipeline>(maths), attributes);
   } catch (const std::exception& e) {
@@ -302,7 +302,7 @@ void BinlocNodelet::goalCallback(Server::GoalHandle goal) {
     request.timeout = g.timeout;
   }
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  const std::uint32_t id = error.empty() ? component_->localize(request, error) : 0;
+  const std::uint32_t id = error.empty() ? component_->localize(request, &error) : 0;
   if (id == 0) {
     binloc_msgs::LocalizeResult result;
     result.success = false;
@@ -342,7 +342,7 @@ bool BinlocNodelet::setStrategyService(binloc_msgs::SetStrategy::Request& req,
                                        binloc_msgs::SetStrategy::Response& res) {
   Attributes a = component_->attributes();
   std::string error;
-  if (setStrategyName(a, req.strategy, error)) error = component_->setAttributes(a);
+  if (setStrategyName(a, req.strategy, &error)) error = component_->setAttributes(a);
   res.ok = error.empty();
   res.message = res.ok ? "strategy " + req.strategy : error;
   return true;
@@ -351,7 +351,7 @@ bool BinlocNodelet::setStrategyService(binloc_msgs::SetStrategy::Request& req,
 bool BinlocNodelet::setParamService(binloc_msgs::SetParam::Request& req, binloc_msgs::SetParam::Response& res) {
   Attributes a = component_->attributes();
   std::string error;
-  if (setNumericAttribute(a, req.name, req.value, error)) error = component_->setAttributes(a);
+  if (setNumericAttribute(a, req.name, req.value, &error)) error = component_->setAttributes(a);
   res.ok = error.empty();
   res.message = res.ok ? req.name + " = " + std::to_string(req.value) : error;
   return true;
@@ -366,7 +366,7 @@ void BinlocNodelet::publisherLoop() {
   while (running_) {
     component_->waitForCycle(100000000);
     if (component_->likelihoodPort().fetch()) {
-      toMsg(component_->likelihoodPort().front(), frames_.head, likelihood);
+      toMsg(component_->likelihoodPort().front(), frames_.head, &likelihood);
       likelihood_pub_.publish(likelihood);
     }
     if (component_->posteriorPort().fetch()) publishPosterior(component_->posteriorPort().front());
@@ -374,7 +374,7 @@ void BinlocNodelet::publisherLoop() {
     while (component_->nextEvent(&event)) finishGoal(event);
     if (component_->statePort().fetch()) {
       last_state_ = component_->statePort().front();
-      toMsg(last_state_, state);
+      toMsg(last_state_, &state);
       state_pub_.publish(state);
       timing_.stateRead(last_state_);
     }
@@ -384,11 +384,11 @@ void BinlocNodelet::publisherLoop() {
 
 void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
   auto msg = boost::make_shared<binloc_msgs::Posterior>();
-  toMsg(port, frames_.head, *msg);
+  toMsg(port, frames_.head, msg.get());
   posterior_pub_.publish(msg);
   binloc_lcm::posterior_t lcm_msg;
   if (lcm_) {
-    toLcm(port, lcm_msg);
+    toLcm(port, &lcm_msg);
     std::lock_guard<std::mutex> lock(lcm_mutex_);
     lcm_->publish(kPosteriorChannel, &lcm_msg);
   }
@@ -435,11 +435,11 @@ void BinlocNodelet::publishCommand(const CommandPort& port) {
   cmd_vel_pub_.publish(twist);
   binloc_msgs::NeckCommand neck;
   neck.header.stamp = ros::Time::now();
-  toMsg(port, neck);
+  toMsg(port, &neck);
   neck_pub_.publish(neck);
   if (lcm_) {
     binloc_lcm::motion_command_t lcm_msg;
-    toLcm(port, lcm_msg);
+    toLcm(port, &lcm_msg);
     std::lock_guard<std::mutex> lock(lcm_mutex_);
     lcm_->publish(kCommandChannel, &lcm_msg);
   }
@@ -469,7 +469,7 @@ void BinlocNodelet::finishGoal(const ActivityEvent& event) {
   GoalOutcome outcome;
   if (!goals_.finish(event, goal, outcome)) return;
   binloc_msgs::LocalizeResult result;
-  toMsg(event.estimate, frames_.head, result.estimate);
+  toMsg(event.estimate, frames_.head, &result.estimate);
   result.success = outcome.verdict == GoalOutcome::Verdict::kSucceeded;
   result.exception = event.exception.name();
   result.detail = outcome.detail;

@@ -1,5 +1,7 @@
 #include "port_messages.h"
 
+#include "binloc/common/probability_ellipse.h"
+
 #include <tf2/LinearMath/Quaternion.h>
 
 #include <algorithm>
@@ -45,80 +47,80 @@ void colour(visualization_msgs::Marker& m, float r, float g, float b, float a) {
 }
 }  // namespace
 
-void toMsg(const LikelihoodPort& port, const std::string& head_frame, binloc_msgs::AzimuthLikelihood& msg) {
-  msg.header.seq = static_cast<uint32_t>(port.header.seq);
-  msg.header.stamp = rosTime(port.header.stamp);
-  msg.header.frame_id = head_frame;
-  msg.azimuth.assign(port.azimuth.begin(), port.azimuth.begin() + port.count);
-  msg.log_likelihood.assign(port.log_likelihood.begin(), port.log_likelihood.begin() + port.count);
-  msg.best_azimuth = port.best_azimuth;
-  msg.peak_azimuth.assign(port.peak_azimuth.begin(), port.peak_azimuth.begin() + port.peak_count);
-  msg.peak_log_likelihood.assign(port.peak_log_likelihood.begin(), port.peak_log_likelihood.begin() + port.peak_count);
-  msg.active = port.active;
-  msg.statistic = port.statistic;
-  msg.threshold = port.threshold;
-  msg.noise_variance = port.noise_variance;
+void toMsg(const LikelihoodPort& port, const std::string& head_frame, binloc_msgs::AzimuthLikelihood* msg) {
+  msg->header.seq = static_cast<uint32_t>(port.header.seq);
+  msg->header.stamp = rosTime(port.header.stamp);
+  msg->header.frame_id = head_frame;
+  msg->azimuth.assign(port.azimuth.begin(), port.azimuth.begin() + port.count);
+  msg->log_likelihood.assign(port.log_likelihood.begin(), port.log_likelihood.begin() + port.count);
+  msg->best_azimuth = port.best_azimuth;
+  msg->peak_azimuth.assign(port.peak_azimuth.begin(), port.peak_azimuth.begin() + port.peak_count);
+  msg->peak_log_likelihood.assign(port.peak_log_likelihood.begin(), port.peak_log_likelihood.begin() + port.peak_count);
+  msg->active = port.active;
+  msg->statistic = port.statistic;
+  msg->threshold = port.threshold;
+  msg->noise_variance = port.noise_variance;
 }
 
 namespace {
 // The fields binloc_msgs/Track and its LCM mirror binloc_lcm::track_t share by name; each
 // writes its hypotheses in its own layout.
 template <class TrackMsg>
-void copyTrackFields(const TrackValue& track, TrackMsg& msg) {
-  msg.id = static_cast<decltype(msg.id)>(track.id);
-  msg.initialised = track.initialised;
-  std::copy(track.mean, track.mean + 2, std::begin(msg.mean));
-  std::copy(track.cov, track.cov + 4, std::begin(msg.covariance));
-  msg.entropy = track.entropy;
-  msg.azimuth = track.azimuth;
-  msg.range = track.range;
-  msg.most_probable = static_cast<decltype(msg.most_probable)>(track.most_probable);
-  msg.front_back_resolved = track.front_back_resolved;
+void copyTrackFields(const TrackValue& track, TrackMsg* msg) {
+  msg->id = static_cast<decltype(msg->id)>(track.id);
+  msg->initialised = track.initialised;
+  std::copy(track.mean, track.mean + 2, std::begin(msg->mean));
+  std::copy(track.cov, track.cov + 4, std::begin(msg->covariance));
+  msg->entropy = track.entropy;
+  msg->azimuth = track.azimuth;
+  msg->range = track.range;
+  msg->most_probable = static_cast<decltype(msg->most_probable)>(track.most_probable);
+  msg->front_back_resolved = track.front_back_resolved;
 }
 
-void toMsg(const TrackValue& track, binloc_msgs::Track& msg) {
+void toMsg(const TrackValue& track, binloc_msgs::Track* msg) {
   copyTrackFields(track, msg);
-  msg.hypotheses.resize(track.count);
+  msg->hypotheses.resize(track.count);
   for (std::size_t i = 0; i < track.count; ++i) {
     const HypothesisValue& h = track.hypotheses[i];
-    msg.hypotheses[i].weight = h.weight;
-    std::copy(h.mean, h.mean + 2, msg.hypotheses[i].mean.begin());
-    std::copy(h.cov, h.cov + 4, msg.hypotheses[i].covariance.begin());
+    msg->hypotheses[i].weight = h.weight;
+    std::copy(h.mean, h.mean + 2, msg->hypotheses[i].mean.begin());
+    std::copy(h.cov, h.cov + 4, msg->hypotheses[i].covariance.begin());
   }
 }
 
-void toLcm(const TrackValue& track, binloc_lcm::track_t& msg) {
+void toLcm(const TrackValue& track, binloc_lcm::track_t* msg) {
   copyTrackFields(track, msg);
-  msg.hypothesis_count = static_cast<int32_t>(track.count);
-  msg.weight.resize(track.count);
-  msg.mean_x.resize(track.count);
-  msg.mean_y.resize(track.count);
-  msg.cov.resize(track.count);
+  msg->hypothesis_count = static_cast<int32_t>(track.count);
+  msg->weight.resize(track.count);
+  msg->mean_x.resize(track.count);
+  msg->mean_y.resize(track.count);
+  msg->cov.resize(track.count);
   for (std::size_t i = 0; i < track.count; ++i) {
     const HypothesisValue& h = track.hypotheses[i];
-    msg.weight[i] = h.weight;
-    msg.mean_x[i] = h.mean[0];
-    msg.mean_y[i] = h.mean[1];
-    msg.cov[i].assign(h.cov, h.cov + 4);
+    msg->weight[i] = h.weight;
+    msg->mean_x[i] = h.mean[0];
+    msg->mean_y[i] = h.mean[1];
+    msg->cov[i].assign(h.cov, h.cov + 4);
   }
 }
 }  // namespace
 
-void toMsg(const PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior& msg) {
-  msg.header.seq = static_cast<uint32_t>(port.header.seq);
-  msg.header.stamp = rosTime(port.header.stamp);
-  msg.header.frame_id = head_frame;
-  msg.tracks.resize(port.track_count);
-  for (std::size_t i = 0; i < port.track_count; ++i) toMsg(port.tracks[i], msg.tracks[i]);
+void toMsg(const PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior* msg) {
+  msg->header.seq = static_cast<uint32_t>(port.header.seq);
+  msg->header.stamp = rosTime(port.header.stamp);
+  msg->header.frame_id = head_frame;
+  msg->tracks.resize(port.track_count);
+  for (std::size_t i = 0; i < port.track_count; ++i) toMsg(port.tracks[i], &msg->tracks[i]);
 }
 
-void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
-  msg.header.seq = static_cast<uint32_t>(port.header.seq);
-  msg.header.stamp = ros::Time::now();
-  msg.tasks.resize(port.task_count);
+void toMsg(const StatePort& port, binloc_msgs::ComponentState* msg) {
+  msg->header.seq = static_cast<uint32_t>(port.header.seq);
+  msg->header.stamp = ros::Time::now();
+  msg->tasks.resize(port.task_count);
   for (std::size_t i = 0; i < port.task_count; ++i) {
     const binloc::rt::TaskStats& t = port.tasks[i];
-    binloc_msgs::TaskState& m = msg.tasks[i];
+    binloc_msgs::TaskState& m = msg->tasks[i];
     m.name = t.name;
     m.period = t.period_ns * 1e-9;
     m.cycles = t.cycles;
@@ -129,49 +131,49 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
     m.jitter_last = t.jitter_last_ns * 1e-9;
     m.jitter_max = t.jitter_max_ns * 1e-9;
   }
-  msg.activities.clear();
+  msg->activities.clear();
   if (port.codel != CodelState::kEther) {
     binloc_msgs::ActivityState a;
     a.name = port.activity;
     a.instance = port.activity_instance;
     a.codel = codelStateName(port.codel);
-    msg.activities.push_back(a);
+    msg->activities.push_back(a);
   }
-  msg.last_exception = port.last_exception.name();
-  msg.last_exception_detail = port.last_exception.detail;
-  msg.strategy = port.strategy;
-  msg.windows = port.windows;
-  msg.filter_steps = port.filter_steps;
-  msg.audio_gaps = port.audio_gaps;
-  msg.audio_dropped_chunks = port.audio_dropped_chunks;
-  msg.late_chunk_waits = port.late_chunk_waits;
-  msg.audio_age = port.audio_age;
-  msg.nonfinite_chunks = port.nonfinite_chunks;
-  msg.nonfinite_samples = port.nonfinite_samples;
-  msg.nonfinite_windows = port.nonfinite_windows;
-  msg.silent_windows = port.silent_windows;
-  msg.nonfinite_inputs = port.nonfinite_inputs;
-  msg.posterior_rejections = port.posterior_rejections;
+  msg->last_exception = port.last_exception.name();
+  msg->last_exception_detail = port.last_exception.detail;
+  msg->strategy = port.strategy;
+  msg->windows = port.windows;
+  msg->filter_steps = port.filter_steps;
+  msg->audio_gaps = port.audio_gaps;
+  msg->audio_dropped_chunks = port.audio_dropped_chunks;
+  msg->late_chunk_waits = port.late_chunk_waits;
+  msg->audio_age = port.audio_age;
+  msg->nonfinite_chunks = port.nonfinite_chunks;
+  msg->nonfinite_samples = port.nonfinite_samples;
+  msg->nonfinite_windows = port.nonfinite_windows;
+  msg->silent_windows = port.silent_windows;
+  msg->nonfinite_inputs = port.nonfinite_inputs;
+  msg->posterior_rejections = port.posterior_rejections;
   const binloc::FilterHealth& f = port.filter;
-  msg.filter_invalid_likelihood_points = f.invalid_likelihood_points;
-  msg.filter_rejected_components = f.rejected_components;
-  msg.filter_rejected_motions = f.rejected_motions;
-  msg.filter_failed_innovations = f.failed_innovations;
-  msg.filter_failed_downdates = f.failed_downdates;
-  msg.filter_dropped_hypotheses = f.dropped_hypotheses;
-  msg.filter_skipped_updates = f.skipped_updates;
-  msg.filter_resets = f.resets;
-  msg.head_pose_known = port.head_pose_known;
-  msg.neck_fault = port.neck_fault;
-  msg.sched_fifo = port.fifo;
-  msg.memory_locked = port.memory_locked;
+  msg->filter_invalid_likelihood_points = f.invalid_likelihood_points;
+  msg->filter_rejected_components = f.rejected_components;
+  msg->filter_rejected_motions = f.rejected_motions;
+  msg->filter_failed_innovations = f.failed_innovations;
+  msg->filter_failed_downdates = f.failed_downdates;
+  msg->filter_dropped_hypotheses = f.dropped_hypotheses;
+  msg->filter_skipped_updates = f.skipped_updates;
+  msg->filter_resets = f.resets;
+  msg->head_pose_known = port.head_pose_known;
+  msg->neck_fault = port.neck_fault;
+  msg->sched_fifo = port.fifo;
+  msg->memory_locked = port.memory_locked;
 }
 
-void toLcm(const PosteriorPort& port, binloc_lcm::posterior_t& msg) {
-  msg.utime = static_cast<int64_t>(std::llround(port.header.stamp * 1e6));
-  msg.track_count = static_cast<int32_t>(port.track_count);
-  msg.tracks.resize(port.track_count);
-  for (std::size_t i = 0; i < port.track_count; ++i) toLcm(port.tracks[i], msg.tracks[i]);
+void toLcm(const PosteriorPort& port, binloc_lcm::posterior_t* msg) {
+  msg->utime = static_cast<int64_t>(std::llround(port.header.stamp * 1e6));
+  msg->track_count = static_cast<int32_t>(port.track_count);
+  msg->tracks.resize(port.track_count);
+  for (std::size_t i = 0; i < port.track_count; ++i) toLcm(port.tracks[i], &msg->tracks[i]);
 }
 
 std::vector<std::string> jointNames(const binloc::JointArray& joints) {
@@ -180,36 +182,22 @@ std::vector<std::string> jointNames(const binloc::JointArray& joints) {
   return names;
 }
 
-void toLcm(const CommandPort& port, binloc_lcm::motion_command_t& msg) {
-  msg.utime = static_cast<int64_t>(std::llround(ros::WallTime::now().toSec() * 1e6));
-  msg.base_vx = port.base_vx;
-  msg.base_vy = port.base_vy;
-  msg.base_wz = port.base_wz;
-  msg.joint_count = static_cast<int32_t>(port.joints.count);
-  msg.joint_name = jointNames(port.joints);
-  msg.joint_velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
-  msg.strategy = port.strategy;
+void toLcm(const CommandPort& port, binloc_lcm::motion_command_t* msg) {
+  msg->utime = static_cast<int64_t>(std::llround(ros::WallTime::now().toSec() * 1e6));
+  msg->base_vx = port.base_vx;
+  msg->base_vy = port.base_vy;
+  msg->base_wz = port.base_wz;
+  msg->joint_count = static_cast<int32_t>(port.joints.count);
+  msg->joint_name = jointNames(port.joints);
+  msg->joint_velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
+  msg->strategy = port.strategy;
 }
 
-void toMsg(const CommandPort& port, binloc_msgs::NeckCommand& msg) {
-  msg.name = jointNames(port.joints);
-  msg.mode.assign(port.joints.count, binloc_msgs::NeckCommand::VELOCITY);
-  msg.velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
-  msg.position.assign(port.joints.count, 0.0);  // not used in VELOCITY mode
-}
-
-Ellipse probabilityEllipse(const double cov[4], double mass) {
-  // Eigen-decomposition of the symmetric 2x2 [[a, b], [b, c]].
-  const double a = cov[0], b = 0.5 * (cov[1] + cov[2]), c = cov[3];
-  const double mean = 0.5 * (a + c), diff = 0.5 * (a - c);
-  const double root = std::sqrt(diff * diff + b * b);
-  const double l1 = std::max(mean + root, 0.0), l2 = std::max(mean - root, 0.0);
-  const double k = -2.0 * std::log(1.0 - mass);  // chi-square(2) quantile
-  Ellipse e;
-  e.a = std::sqrt(k * l1);
-  e.b = std::sqrt(k * l2);
-  e.yaw = 0.5 * std::atan2(2.0 * b, a - c);
-  return e;
+void toMsg(const CommandPort& port, binloc_msgs::NeckCommand* msg) {
+  msg->name = jointNames(port.joints);
+  msg->mode.assign(port.joints.count, binloc_msgs::NeckCommand::VELOCITY);
+  msg->velocity.assign(port.joints.velocity.begin(), port.joints.velocity.begin() + port.joints.count);
+  msg->position.assign(port.joints.count, 0.0);  // not used in VELOCITY mode
 }
 
 visualization_msgs::MarkerArray markers(const PosteriorPort& port, const Frames& frames,
@@ -243,7 +231,7 @@ visualization_msgs::MarkerArray markers(const PosteriorPort& port, const Frames&
     for (std::size_t i = 0; i < track.count; ++i) max_weight = std::max(max_weight, track.hypotheses[i].weight);
     for (std::size_t i = 0; i < track.count; ++i) {
       const HypothesisValue& h = track.hypotheses[i];
-      const Ellipse e = probabilityEllipse(h.cov, 0.99);
+      const binloc::ProbabilityEllipse e = binloc::probabilityEllipse(Eigen::Map<const Eigen::Matrix2d>(h.cov), 0.99);
       Marker m = marker(frames.head, stamp, "hypotheses", hypothesis_id++, Marker::CYLINDER);
       m.pose.position.x = h.mean[0];
       m.pose.position.y = h.mean[1];

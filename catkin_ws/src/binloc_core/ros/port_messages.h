@@ -24,14 +24,14 @@ struct Frames {
 };
 
 void toMsg(const binloc::component::LikelihoodPort& port, const std::string& head_frame,
-           binloc_msgs::AzimuthLikelihood& msg);
-void toMsg(const binloc::component::PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior& msg);
-void toMsg(const binloc::component::StatePort& port, binloc_msgs::ComponentState& msg);
+           binloc_msgs::AzimuthLikelihood* msg);
+void toMsg(const binloc::component::PosteriorPort& port, const std::string& head_frame, binloc_msgs::Posterior* msg);
+void toMsg(const binloc::component::StatePort& port, binloc_msgs::ComponentState* msg);
 
-void toLcm(const binloc::component::PosteriorPort& port, binloc_lcm::posterior_t& msg);
-void toLcm(const binloc::component::CommandPort& port, binloc_lcm::motion_command_t& msg);
+void toLcm(const binloc::component::PosteriorPort& port, binloc_lcm::posterior_t* msg);
+void toLcm(const binloc::component::CommandPort& port, binloc_lcm::motion_command_t* msg);
 /// The command port's joints as a NeckCommand (VELOCITY for each); the header is the caller's.
-void toMsg(const binloc::component::CommandPort& port, binloc_msgs::NeckCommand& msg);
+void toMsg(const binloc::component::CommandPort& port, binloc_msgs::NeckCommand* msg);
 /// The joints' names, in order.
 std::vector<std::string> jointNames(const binloc::JointArray& joints);
 
@@ -40,12 +40,5 @@ std::vector<std::string> jointNames(const binloc::JointArray& joints);
 /// azimuth, range); the head's path (odom).
 visualization_msgs::MarkerArray markers(const binloc::component::PosteriorPort& port, const Frames& frames,
                                         const std::deque<binloc::Pose2>& head_path);
-
-/// Semi-axes (a >= b) and the orientation of a 2x2 covariance's ellipse containing `mass` of the
-/// probability (mass 0.99 -> chi-square(2) quantile 9.21).
-struct Ellipse {
-  double a = 0.0, b = 0.0, yaw = 0.0;
-};
-Ellipse probabilityEllipse(const double cov[4], double mass);
 
 }  // namespace binloc_core

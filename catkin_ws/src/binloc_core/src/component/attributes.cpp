@@ -39,19 +39,19 @@ std::string validate(const Attributes& a, const std::vector<std::string>& strate
   return bad.empty() ? "" : "e_bad_param: " + joinProblems(bad);
 }
 
-bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string& error) {
+bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string* error) {
   if (!Attributes::table().find(name)) {
-    error = "e_bad_param: unknown attribute '" + name + "' (known: " + joined(Attributes::table().names()) + ")";
+    *error = "e_bad_param: unknown attribute '" + name + "' (known: " + joined(Attributes::table().names()) + ")";
     return false;
   }
   if (Attributes::table().set(a, name, value, error)) return true;
-  error = "e_bad_param: " + error;
+  *error = "e_bad_param: " + *error;
   return false;
 }
 
-bool setStrategyName(Attributes& a, const std::string& name, std::string& error) {
+bool setStrategyName(Attributes& a, const std::string& name, std::string* error) {
   if (name.empty() || name.size() >= kNameSize) {
-    error = "e_bad_param: strategy name must have 1 to " + std::to_string(kNameSize - 1) + " characters";
+    *error = "e_bad_param: strategy name must have 1 to " + std::to_string(kNameSize - 1) + " characters";
     return false;
   }
   std::snprintf(a.strategy, kNameSize, "%s", name.c_str());

@@ -15,7 +15,7 @@ AudioAccumulator::AudioAccumulator(double sample_rate, std::size_t window_frames
 
 void AudioAccumulator::clear() {
   streaming_ = false;
-  start_index_ = end_index_ = taken_end_index_ = nonfinite_end_ = 0;
+  start_index_ = end_index_ = taken_end_index_ = 0;
 }
 
 bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
@@ -45,7 +45,6 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
   if (!streaming_) {
     streaming_ = true;
     start_index_ = taken_end_index_ = end_index_ = chunk.first_sample_index;
-    nonfinite_end_ = 0;  // the indices may restart lower: forget the old stream's marks
   }
   xruns_ = chunk.xrun_count;
   ref_stamp_ = chunk.stamp;
@@ -59,10 +58,7 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
     history_[2 * slot] = left;
     history_[2 * slot + 1] = right;
     const int bad = (std::isfinite(left) ? 0 : 1) + (std::isfinite(right) ? 0 : 1);
-    if (bad > 0) {
-      nonfinite += static_cast<std::uint64_t>(bad);
-      nonfinite_end_ = end_index_ + f + 1;
-    }
+    nonfinite += static_cast<std::uint64_t>(bad);
   }
   if (nonfinite > 0) {
     ++nonfinite_chunks_;
@@ -85,7 +81,6 @@ double AudioAccumulator::takeWindow(float* out) {
     out[2 * f + 1] = history_[2 * slot + 1];
   }
   taken_end_index_ = end_index_;
-  last_window_nonfinite_ = nonfinite_end_ > first;
   const double centre = static_cast<double>(first) + 0.5 * static_cast<double>(window_frames_);
   return ref_stamp_ + (centre - static_cast<double>(ref_index_)) / sample_rate_;
 }

@@ -74,25 +74,25 @@ void Component::setJoints(const JointArray& joints, bool fault, const char* deta
 
 bool Component::queue(const Request& request) { return requests_.tryPush(request); }
 
-std::uint32_t Component::localize(const LocalizeGoal& goal, std::string& error) {
+std::uint32_t Component::localize(const LocalizeGoal& goal, std::string* error) {
   std::lock_guard<std::mutex> lock(producers_);
   Attributes with_goal = accepted_;
   if (goal.strategy[0] != '\0') copyName(with_goal.strategy, goal.strategy);  // it becomes the current one
-  error = validate(with_goal, strategies_);
-  if (error.empty() && !std::isfinite(goal.entropy_threshold)) {
-    error = "e_bad_param: entropy_threshold must be a finite number of nats (got " +
-            std::to_string(goal.entropy_threshold) + ")";
+  *error = validate(with_goal, strategies_);
+  if (error->empty() && !std::isfinite(goal.entropy_threshold)) {
+    *error = "e_bad_param: entropy_threshold must be a finite number of nats (got " +
+             std::to_string(goal.entropy_threshold) + ")";
   }
-  if (error.empty() && !(goal.timeout >= 0.0 && std::isfinite(goal.timeout))) {
-    error = "e_bad_param: timeout must be >= 0 s, 0 for none (got " + std::to_string(goal.timeout) + ")";
+  if (error->empty() && !(goal.timeout >= 0.0 && std::isfinite(goal.timeout))) {
+    *error = "e_bad_param: timeout must be >= 0 s, 0 for none (got " + std::to_string(goal.timeout) + ")";
   }
-  if (!error.empty()) return 0;
+  if (!error->empty()) return 0;
   Request r;
   r.kind = Request::Kind::kLocalize;
   r.instance = next_instance_++;
   r.goal = goal;
   if (!queue(r)) {
-    error = "the component's request queue is full; retry";
+    *error = "the component's request queue is full; retry";
     return 0;
   }
   copyName(accepted_.strategy, with_goal.strategy);
@@ -212,10 +212,10 @@ void Component::runFilterStep(std::int64_t release_ns) {
   ++windows_;
 
   LikelihoodPort& lik = likelihood_.back();
-  pipeline_->estimate(window_.data(), lik);
+  pipeline_->estimate(window_.data(), &lik);
   // Stage 1 refuses a window of bad numbers or digital silence: it then carries no direction,
   // and the filter below only predicts.
-  if (!lik.valid) ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : silent_windows_);
+  refused_windows_.count(lik.refusal);
   lik.header.seq = windows_;
   lik.header.stamp = t;
   lik.header.audio_arrival_ns = newest_arrival_ns_;
@@ -223,7 +223,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
   likelihood_.publish();
 
   Pose2 head;
-  head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, head);
+  head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, &head);
   if (!head_pose_known_) {
     ++tf_misses_;
     last_tf_miss_.raise(ExceptionCode::kNoTf, "no odom -> head pose within %.3f s of the window at t = %.3f s",
@@ -232,7 +232,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
     return;
   }
   PosteriorPort& post = posterior_.back();
-  pipeline_->filter(t, head, post);
+  pipeline_->filter(t, head, &post);
   post.head_in_odom = head;
   filter_health_ = post.filter_health;
   if (!allFinite(post)) {
@@ -357,7 +357,7 @@ CodelState Component::execCodel() {
     return CodelState::kStop;
   }
   CommandPort& cmd = command_.back();
-  pipeline_->control(neck_.joints, cmd);
+  pipeline_->control(neck_.joints, &cmd);
   cmd.moving = true;
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = post.header.stamp;
@@ -405,8 +405,8 @@ void Component::cycleEnd(std::int64_t) {
   s.late_chunk_waits = late_chunk_waits_;
   s.nonfinite_chunks = audio_.nonFiniteChunks();
   s.nonfinite_samples = audio_.nonFiniteSamples();
-  s.nonfinite_windows = nonfinite_windows_;
-  s.silent_windows = silent_windows_;
+  s.nonfinite_windows = refused_windows_.nonfinite;
+  s.silent_windows = refused_windows_.silent;
   s.nonfinite_inputs = nonfinite_inputs_;
   s.posterior_rejections = posterior_rejections_;
   s.filter = filter_health_;

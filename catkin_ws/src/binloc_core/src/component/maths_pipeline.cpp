@@ -36,37 +36,38 @@ std::vector<std::string> MathsPipeline::strategies() const {
   return names;
 }
 
-void MathsPipeline::estimate(const float* interleaved, LikelihoodPort& out) {
+void MathsPipeline::estimate(const float* interleaved, LikelihoodPort* out) {
   const WindowResult& r = chain_.analyse(interleaved);
-  out.count = r.azimuth.size();
-  std::copy(r.azimuth.begin(), r.azimuth.end(), out.azimuth.begin());
-  std::copy(r.log_likelihood.begin(), r.log_likelihood.end(), out.log_likelihood.begin());
-  out.best_azimuth = r.best_azimuth;
-  out.peak_count = std::min(r.peak_azimuth.size(), kMaxPeaks);
-  std::copy_n(r.peak_azimuth.begin(), out.peak_count, out.peak_azimuth.begin());
-  std::copy_n(r.peak_log_likelihood.begin(), out.peak_count, out.peak_log_likelihood.begin());
-  out.valid = r.valid;
-  out.active = r.valid && r.active;
-  out.statistic = r.statistic;
-  out.threshold = r.threshold;
-  out.noise_variance = r.noise_variance;
+  out->count = r.azimuth.size();
+  std::copy(r.azimuth.begin(), r.azimuth.end(), out->azimuth.begin());
+  std::copy(r.log_likelihood.begin(), r.log_likelihood.end(), out->log_likelihood.begin());
+  out->best_azimuth = r.best_azimuth;
+  out->peak_count = std::min(r.peak_azimuth.size(), kMaxPeaks);
+  std::copy_n(r.peak_azimuth.begin(), out->peak_count, out->peak_azimuth.begin());
+  std::copy_n(r.peak_log_likelihood.begin(), out->peak_count, out->peak_log_likelihood.begin());
+  out->valid = r.valid;
+  out->refusal = chain_.lastRefusal();
+  out->active = r.valid && r.active;
+  out->statistic = r.statistic;
+  out->threshold = r.threshold;
+  out->noise_variance = r.noise_variance;
 }
 
-void MathsPipeline::filter(double t, const Pose2& head_in_odom, PosteriorPort& out) {
+void MathsPipeline::filter(double t, const Pose2& head_in_odom, PosteriorPort* out) {
   chain_.assimilate(t, head_in_odom);
 
-  out.filter_health = filter_.health();
-  out.track_count = 1;  // the filter's one source, until several are tracked (issue 16)
-  out.tracks[0].id = kSingleTrackId;
-  writeTrack(filter_, config_.front_back_resolved_weight, order_, out.tracks[0]);
+  out->filter_health = filter_.health();
+  out->track_count = 1;  // the filter's one source, until several are tracked (issue 16)
+  out->tracks[0].id = kSingleTrackId;
+  writeTrack(filter_, config_.front_back_resolved_weight, order_, &out->tracks[0]);
 }
 
-void MathsPipeline::control(const JointArray& joints, CommandPort& out) {
+void MathsPipeline::control(const JointArray& joints, CommandPort* out) {
   const MotionCommand cmd = controller_.step(filter_.hypotheses(), joints);
-  out.base_vx = cmd.base_vx;
-  out.base_vy = cmd.base_vy;
-  out.base_wz = cmd.base_wz;
-  out.joints = cmd.joints;
+  out->base_vx = cmd.base_vx;
+  out->base_vy = cmd.base_vy;
+  out->base_wz = cmd.base_wz;
+  out->joints = cmd.joints;
 }
 
 }  // namespace component

@@ -1,7 +1,5 @@
 #include "binloc/component/pose_history.h"
 
-#include "binloc/rt/angles.h"
-
 namespace binloc {
 namespace component {
 
@@ -14,18 +12,18 @@ void PoseHistory::push(const StampedPose& sample) {
   if (count_ < samples_.size()) ++count_;
 }
 
-bool PoseHistory::at(double t, double tolerance, Pose2& pose) const {
+bool PoseHistory::at(double t, double tolerance, Pose2* pose) const {
   if (count_ == 0) return false;
   const StampedPose& first = get(0);
   const StampedPose& last = get(count_ - 1);
   if (t <= first.stamp) {
     if (first.stamp - t > tolerance) return false;
-    pose = first.pose;
+    *pose = first.pose;
     return true;
   }
   if (t >= last.stamp) {
     if (t - last.stamp > tolerance) return false;
-    pose = last.pose;
+    *pose = last.pose;
     return true;
   }
   // Binary search for the pair around t (history is in time order).
@@ -36,10 +34,7 @@ bool PoseHistory::at(double t, double tolerance, Pose2& pose) const {
   }
   const StampedPose& a = get(lo);
   const StampedPose& b = get(hi);
-  const double u = (t - a.stamp) / (b.stamp - a.stamp);
-  pose.x = a.pose.x + u * (b.pose.x - a.pose.x);
-  pose.y = a.pose.y + u * (b.pose.y - a.pose.y);
-  pose.yaw = wrapAngle(a.pose.yaw + u * angleDiff(b.pose.yaw, a.pose.yaw));
+  *pose = interpolatePose(a.pose, b.pose, (t - a.stamp) / (b.stamp - a.stamp));
   return true;
 }
 

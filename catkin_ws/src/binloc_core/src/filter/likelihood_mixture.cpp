@@ -75,15 +75,15 @@ double logLikelihoodAt(const std::vector<double>& azimuth, const std::vector<dou
 }  // namespace
 
 void approximateLikelihood(const std::vector<double>& azimuth, const std::vector<double>& log_likelihood,
-                           const LikelihoodMixtureParams& params, LikelihoodMixture& out) {
+                           const LikelihoodMixtureParams& params, LikelihoodMixture* out) {
   constexpr int kCap = LikelihoodMixture::kCapacity;
-  out.clear();
+  out->clear();
   const int n = static_cast<int>(azimuth.size());
   if (n < 3 || static_cast<int>(log_likelihood.size()) != n) return;
   const double step = azimuth[1] - azimuth[0];
   const bool circular = std::abs(azimuth[n - 1] + step - azimuth[0] - 2.0 * kPi) < 0.5 * std::abs(step);
   const double inv_t = 1.0 / params.temperature;
-  for (double l : log_likelihood) out.invalid_points += std::isnan(l) || l == std::numeric_limits<double>::infinity();
+  for (double l : log_likelihood) out->invalid_points += std::isnan(l) || l == std::numeric_limits<double>::infinity();
 
   // The heaviest peaks, sorted by decreasing mass, in a fixed array (no allocation).
   std::array<Peak, kCap> best{};
@@ -149,9 +149,9 @@ void approximateLikelihood(const std::vector<double>& azimuth, const std::vector
     const double rel = std::exp(comp[k].log_mass - best[0].log_mass);
     if (!(rel >= params.min_relative_mass)) continue;
     total += rel;
-    out.add({comp[k].mean, std::max(comp[k].sigma, params.min_sigma), rel});
+    out->add({comp[k].mean, std::max(comp[k].sigma, params.min_sigma), rel});
   }
-  for (int k = 0; k < out.count; ++k) out.components[k].weight /= total;
+  for (int k = 0; k < out->count; ++k) out->components[k].weight /= total;
 }
 
 }  // namespace binloc

@@ -15,10 +15,12 @@ const WindowResult& StageChain::analyse(const float* interleaved_stereo) {
   const size_t frames = estimator_.windowFrames();
   window_ = &estimator_.process(interleaved_stereo, frames);
   ++windows_;
+  last_refusal_ = WindowRefusal::kNone;
   if (!window_->valid) {  // rare: telling why costs one pass over the refused window only
     const bool finite =
         std::all_of(interleaved_stereo, interleaved_stereo + 2 * frames, [](float x) { return std::isfinite(x); });
-    ++(finite ? refused_.silent : refused_.nonfinite);
+    last_refusal_ = finite ? WindowRefusal::kSilent : WindowRefusal::kNonFinite;
+    refused_.count(last_refusal_);
   }
   return *window_;
 }
@@ -30,7 +32,7 @@ void StageChain::assimilate(double t, const Pose2& head) {
   previous_t_ = t;
   previous_head_ = head;
   if (window_->active) {
-    approximateLikelihood(window_->azimuth, window_->log_likelihood, filter_.params().likelihood, mixture_);
+    approximateLikelihood(window_->azimuth, window_->log_likelihood, filter_.params().likelihood, &mixture_);
     filter_.update(mixture_);
   } else {
     mixture_.clear();

@@ -43,10 +43,7 @@ Pose2 Trajectory::at(double t) const {
   const size_t hi = std::max<size_t>(1, std::lower_bound(times_.begin(), times_.end(), t) - times_.begin());
   if (times_.size() == 1) return poses_[0];
   const size_t lo = hi - 1;
-  const double a = (t - times_[lo]) / (times_[hi] - times_[lo]);
-  const Pose2& p = poses_[lo];
-  const Pose2& q = poses_[hi];
-  return {p.x + a * (q.x - p.x), p.y + a * (q.y - p.y), wrapAngle(p.yaw + a * (q.yaw - p.yaw))};
+  return interpolatePose(poses_[lo], poses_[hi], (t - times_[lo]) / (times_[hi] - times_[lo]));
 }
 
 Trajectory readTrajectoryCsv(const std::string& path) {

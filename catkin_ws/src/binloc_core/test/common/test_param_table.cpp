@@ -70,20 +70,20 @@ TEST(ParamTable, NestedTablesAreNamedWithTheirPrefixAndKeepTheirRelations) {
 TEST(ParamTable, SettingByNameChecksTheKindAndTheNameButLeavesBoundsToValidate) {
   Outer o;
   std::string error;
-  EXPECT_TRUE(outerTable().set(o, "inner.gain", 2.5, error)) << error;
+  EXPECT_TRUE(outerTable().set(o, "inner.gain", 2.5, &error)) << error;
   EXPECT_EQ(o.inner.gain, 2.5);
-  EXPECT_TRUE(outerTable().set(o, "count", 20, error));
+  EXPECT_TRUE(outerTable().set(o, "count", 20, &error));
   EXPECT_EQ(o.count, 20);
   EXPECT_NE(outerTable().validate(o).find("outer.count must be in [1, 10] (got 20)"), std::string::npos);
-  EXPECT_FALSE(outerTable().set(o, "count", 2.5, error));
+  EXPECT_FALSE(outerTable().set(o, "count", 2.5, &error));
   EXPECT_NE(error.find("outer.count must be an integer"), std::string::npos) << error;
-  EXPECT_FALSE(outerTable().set(o, "slots", -1, error)) << "a size_t cannot hold it";
+  EXPECT_FALSE(outerTable().set(o, "slots", -1, &error)) << "a size_t cannot hold it";
   EXPECT_EQ(o.slots, 4u);
-  EXPECT_FALSE(outerTable().set(o, "enabled", 0.5, error));
+  EXPECT_FALSE(outerTable().set(o, "enabled", 0.5, &error));
   EXPECT_EQ(error, "outer.enabled must be 0 or 1 (got 0.5)");
-  EXPECT_TRUE(outerTable().set(o, "enabled", 0, error));
+  EXPECT_TRUE(outerTable().set(o, "enabled", 0, &error));
   EXPECT_FALSE(o.enabled);
-  EXPECT_FALSE(outerTable().set(o, "gain", 1, error));
+  EXPECT_FALSE(outerTable().set(o, "gain", 1, &error));
   EXPECT_EQ(error,
             "unknown parameter 'gain' (known: period, count, slots, enabled, inner.gain, inner.low, inner.high)");
 }

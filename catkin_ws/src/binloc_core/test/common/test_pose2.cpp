@@ -45,3 +45,29 @@ TEST(Pose2, IntegrateTwistIsTheExactArc) {
   EXPECT_NEAR(straight.x, 0.4, 1e-12);
   EXPECT_NEAR(straight.y, -0.2, 1e-12);
 }
+
+namespace binloc {
+namespace {
+
+TEST(Pose2, InterpolationTurnsTheShortWayThroughPlusMinusPi) {
+  // From 170 deg to -170 deg is a 20 deg turn through 180 deg, not 340 deg back through 0.
+  const double from = 170.0 * kPi / 180.0, to = -170.0 * kPi / 180.0;
+  const Pose2 mid = interpolatePose({0.0, 0.0, from}, {2.0, -4.0, to}, 0.5);
+  EXPECT_DOUBLE_EQ(mid.x, 1.0);
+  EXPECT_DOUBLE_EQ(mid.y, -2.0);
+  EXPECT_NEAR(std::abs(mid.yaw), kPi, 1e-12);
+  const Pose2 quarter = interpolatePose({0.0, 0.0, from}, {0.0, 0.0, to}, 0.25);
+  EXPECT_NEAR(quarter.yaw, 175.0 * kPi / 180.0, 1e-12);
+}
+
+TEST(Pose2, InterpolationEndsAtTheTwoPoses) {
+  const Pose2 a{1.0, 2.0, 0.3}, b{-1.0, 0.5, -2.9};
+  const Pose2 at0 = interpolatePose(a, b, 0.0), at1 = interpolatePose(a, b, 1.0);
+  EXPECT_DOUBLE_EQ(at0.x, a.x);
+  EXPECT_DOUBLE_EQ(at0.yaw, a.yaw);
+  EXPECT_DOUBLE_EQ(at1.y, b.y);
+  EXPECT_NEAR(at1.yaw, b.yaw, 1e-15);
+}
+
+}  // namespace
+}  // namespace binloc

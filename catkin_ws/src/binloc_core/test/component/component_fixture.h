@@ -77,7 +77,7 @@ class ComponentTest : public ::testing::Test {
     goal.entropy_threshold = threshold;
     goal.timeout = timeout;
     std::string error;
-    const std::uint32_t id = component->localize(goal, error);
+    const std::uint32_t id = component->localize(goal, &error);
     EXPECT_EQ(error, "");
     return id;
   }

@@ -44,26 +44,27 @@ class ScriptedPipeline : public Pipeline {
   std::size_t windowFrames() const override { return kWindow; }
   std::vector<std::string> strategies() const override { return {"static", "rotation", "info_gradient"}; }
 
-  void estimate(const float* interleaved, LikelihoodPort& out) override {
+  void estimate(const float* interleaved, LikelihoodPort* out) override {
     ++s_.estimates;
-    out.count = 3;
-    out.azimuth[0] = -1.0, out.azimuth[1] = 0.0, out.azimuth[2] = 1.0;
-    out.log_likelihood[0] = -1.0, out.log_likelihood[1] = 0.0, out.log_likelihood[2] = -1.0;
-    out.best_azimuth = interleaved[0];  // lets a test see which samples were analysed
+    out->count = 3;
+    out->azimuth[0] = -1.0, out->azimuth[1] = 0.0, out->azimuth[2] = 1.0;
+    out->log_likelihood[0] = -1.0, out->log_likelihood[1] = 0.0, out->log_likelihood[2] = -1.0;
+    out->best_azimuth = interleaved[0];  // lets a test see which samples were analysed
     // As stage 1: a window holding a non-finite sample, or only zeros, is not analysed.
     bool finite = true, silent = true;
     for (std::size_t i = 0; i < 2 * kWindow; ++i) {
       finite = finite && std::isfinite(interleaved[i]);
       silent = silent && interleaved[i] == 0.0f;
     }
-    out.valid = finite && !silent;
-    out.active = out.valid;
+    out->valid = finite && !silent;
+    out->refusal = !finite ? WindowRefusal::kNonFinite : silent ? WindowRefusal::kSilent : WindowRefusal::kNone;
+    out->active = out->valid;
   }
-  void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) override {
+  void filter(double t, const Pose2& head_in_odom, PosteriorPort* out) override {
     s_.heads.push_back(head_in_odom);
     s_.times.push_back(t);
-    out.track_count = 1;
-    TrackValue& track = out.tracks[0];
+    out->track_count = 1;
+    TrackValue& track = out->tracks[0];
     track.id = kSingleTrackId;
     track.initialised = true;
     track.entropy = s_.entropy_start - s_.entropy_step * static_cast<double>(s_.heads.size());
@@ -75,8 +76,8 @@ class ScriptedPipeline : public Pipeline {
     for (int k : s_.nan_posterior_at)
       if (k == static_cast<int>(s_.heads.size())) track.entropy = std::numeric_limits<double>::quiet_NaN();
     if (s_.second_track_from > 0) {
-      out.track_count = 2;
-      TrackValue& second = out.tracks[1];
+      out->track_count = 2;
+      TrackValue& second = out->tracks[1];
       second = track;
       second.id = kSingleTrackId + 1;
       second.initialised = static_cast<int>(s_.heads.size()) >= s_.second_track_from;
@@ -85,16 +86,16 @@ class ScriptedPipeline : public Pipeline {
   }
   void resetFilter() override { ++s_.filter_resets; }
   void selectStrategy(const char* name) override { s_.strategy = name; }
-  void control(const JointArray& joints, CommandPort& out) override {
+  void control(const JointArray& joints, CommandPort* out) override {
     ++s_.controls;
     s_.last_joints = joints;
     const int neck = joints.find("neck_joint");
     s_.last_neck_angle = neck >= 0 ? joints.position[neck] : 0.0;
-    out.base_vx = 0.1;
-    out.base_vy = 0.0;
-    out.base_wz = 0.0;
-    out.joints = JointArray{};
-    out.joints.add("neck_joint", 0.0, 0.2);
+    out->base_vx = 0.1;
+    out->base_vy = 0.0;
+    out->base_wz = 0.0;
+    out->joints = JointArray{};
+    out->joints.add("neck_joint", 0.0, 0.2);
   }
   void resetControl() override { ++s_.control_resets; }
 

@@ -2,6 +2,7 @@
 // non-finite samples it counts and marks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -88,7 +89,9 @@ TEST(AudioAccumulator, AnXrunOrARestartedIndexIsAGap) {
   EXPECT_EQ(acc.gaps(), 2u);
 }
 
-TEST(AudioAccumulator, CountsNonFiniteSamplesAndMarksTheWindowsHoldingThem) {
+TEST(AudioAccumulator, CountsNonFiniteSamplesAndKeepsThemForStageOneToRefuse) {
+  // Which windows hold them is stage 1's to tell (StageChain::lastRefusal): the accumulator
+  // only counts them and hands them on unchanged.
   AudioAccumulator acc(kRate, 25);
   Exception gap;
   std::vector<float> w(50);
@@ -99,25 +102,13 @@ TEST(AudioAccumulator, CountsNonFiniteSamplesAndMarksTheWindowsHoldingThem) {
   EXPECT_EQ(acc.nonFiniteChunks(), 1u);
   EXPECT_EQ(acc.nonFiniteSamples(), 2u);
   acc.takeWindow(w.data());  // frames 5..29: the bad frame 4 is just outside
-  EXPECT_FALSE(acc.lastWindowNonFinite());
+  EXPECT_TRUE(std::all_of(w.begin(), w.end(), [](float x) { return std::isfinite(x); }));
 
   c = chunk(30, 10);
   c->samples[2 * 9 + 1] = -std::numeric_limits<float>::infinity();  // frame 39, right
   ASSERT_TRUE(acc.ingest(*c, gap));
-  acc.takeWindow(w.data());  // frames 15..39
-  EXPECT_TRUE(acc.lastWindowNonFinite());
+  acc.takeWindow(w.data());                // frames 15..39
   EXPECT_TRUE(std::isinf(w[2 * 24 + 1]));  // kept as they are: stage 1 refuses the window
-  ASSERT_TRUE(acc.ingest(*chunk(40, 24), gap));
-  acc.takeWindow(w.data());  // frames 39..63: still holds frame 39
-  EXPECT_TRUE(acc.lastWindowNonFinite());
-  ASSERT_TRUE(acc.ingest(*chunk(64, 1), gap));
-  acc.takeWindow(w.data());  // frames 40..64
-  EXPECT_FALSE(acc.lastWindowNonFinite());
   EXPECT_EQ(acc.nonFiniteChunks(), 2u);
   EXPECT_EQ(acc.nonFiniteSamples(), 3u);
-
-  // A restarted stream forgets the old marks (its indices may be lower).
-  EXPECT_FALSE(acc.ingest(*chunk(0, 30), gap));
-  acc.takeWindow(w.data());
-  EXPECT_FALSE(acc.lastWindowNonFinite());
 }

@@ -213,15 +213,15 @@ TEST_F(ComponentTest, BadGoalsAreRefusedWithAReason) {
   LocalizeGoal goal;
   std::string error;
   goal.entropy_threshold = std::nan("");
-  EXPECT_EQ(component->localize(goal, error), 0u);
+  EXPECT_EQ(component->localize(goal, &error), 0u);
   EXPECT_NE(error.find("e_bad_param: entropy_threshold must be a finite number of nats"), std::string::npos) << error;
   goal.entropy_threshold = 1.0;
   std::strcpy(goal.strategy, "spiral");
-  EXPECT_EQ(component->localize(goal, error), 0u);
+  EXPECT_EQ(component->localize(goal, &error), 0u);
   EXPECT_NE(error.find("strategy 'spiral' is unknown"), std::string::npos) << error;
   goal.strategy[0] = '\0';
   goal.timeout = -2.0;
-  EXPECT_EQ(component->localize(goal, error), 0u);
+  EXPECT_EQ(component->localize(goal, &error), 0u);
   EXPECT_NE(error.find("timeout must be >= 0 s"), std::string::npos) << error;
 }
 

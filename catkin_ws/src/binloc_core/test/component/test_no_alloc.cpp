@@ -54,7 +54,7 @@ class NoAllocation : public ::testing::Test {
     std::strcpy(goal.strategy, strategy);
     goal.entropy_threshold = -1000.0;
     std::string error;
-    ASSERT_GT(component_->localize(goal, error), 0u) << error;
+    ASSERT_GT(component_->localize(goal, &error), 0u) << error;
     for (int i = 0; i < 40; ++i) cycle();
     ASSERT_TRUE(component_->posteriorPort().front().tracks[0].initialised)
         << "the filter never initialised: test is void";

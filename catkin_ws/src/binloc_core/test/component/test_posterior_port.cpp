@@ -45,7 +45,7 @@ TEST(WriteTrack, GivesTheHypothesesHeaviestFirstAndTheMixturesMoments) {
   std::array<int, kMaxHypotheses> order{};
   TrackValue track;
   track.id = 7;
-  writeTrack(filter, 0.01, order, track);
+  writeTrack(filter, 0.01, order, &track);
 
   EXPECT_EQ(track.id, 7u) << "the id is the caller's";
   ASSERT_TRUE(track.initialised);
@@ -79,9 +79,9 @@ TEST(WriteTrack, FrontBackIsResolvedWhenTheFarSideWeighsLessThanTheLimit) {
   filter.initialise({hypothesis(0.995, 1.0, 1.0, 0.1, 0.0, 0.1), hypothesis(0.005, -1.0, 1.0, 0.1, 0.0, 0.1)});
   std::array<int, kMaxHypotheses> order{};
   TrackValue track;
-  writeTrack(filter, 0.01, order, track);
+  writeTrack(filter, 0.01, order, &track);
   EXPECT_TRUE(track.front_back_resolved);
-  writeTrack(filter, 0.005, order, track);
+  writeTrack(filter, 0.005, order, &track);
   EXPECT_FALSE(track.front_back_resolved) << "0.005 on the far side is not under 0.005";
 }
 
@@ -90,10 +90,10 @@ TEST(WriteTrack, AnUninitialisedFilterClearsTheNumbersOfAnOlderStep) {
   filter.initialise({hypothesis(1.0, 2.0, 1.0, 0.5, 0.1, 0.3)});
   std::array<int, kMaxHypotheses> order{};
   TrackValue track;
-  writeTrack(filter, 0.01, order, track);
+  writeTrack(filter, 0.01, order, &track);
   ASSERT_TRUE(track.initialised);
   filter.reset();
-  writeTrack(filter, 0.01, order, track);
+  writeTrack(filter, 0.01, order, &track);
   EXPECT_FALSE(track.initialised);
   EXPECT_EQ(track.count, 0u);
   EXPECT_EQ(track.mean[0], 0.0);

@@ -58,7 +58,7 @@ PosteriorPort threeTracks() {
 TEST(PortMessages, EachTrackBecomesARosTrackValueForValue) {
   const PosteriorPort port = threeTracks();
   binloc_msgs::Posterior msg;
-  binloc_core::toMsg(port, "head", msg);
+  binloc_core::toMsg(port, "head", &msg);
   EXPECT_EQ(msg.header.seq, 42u);
   EXPECT_EQ(msg.header.stamp, ros::Time(12.5));
   EXPECT_EQ(msg.header.frame_id, "head");
@@ -87,7 +87,7 @@ TEST(PortMessages, EachTrackBecomesARosTrackValueForValue) {
 TEST(PortMessages, EachTrackBecomesAnLcmTrackValueForValue) {
   const PosteriorPort port = threeTracks();
   binloc_lcm::posterior_t msg;
-  binloc_core::toLcm(port, msg);
+  binloc_core::toLcm(port, &msg);
   EXPECT_EQ(msg.utime, 12500000);
   ASSERT_EQ(msg.track_count, 3);
   ASSERT_EQ(msg.tracks.size(), 3u);

@@ -198,17 +198,17 @@ class ParamTable {
 
   /// Sets the numeric parameter `name` (kind checked; bounds are validate()'s); false and
   /// `error` for an unknown name, a text parameter or a value of the wrong kind.
-  bool set(S& s, const std::string& name, double value, std::string& error) const {
+  bool set(S& s, const std::string& name, double value, std::string* error) const {
     const Param<S>* p = find(name);
     if (!p || !p->set) {
       std::string known;
       for (const Param<S>& q : params_)
         if (q.set) known += (known.empty() ? "" : ", ") + q.name;
-      error = "unknown parameter '" + name + "' (known: " + known + ")";
+      *error = "unknown parameter '" + name + "' (known: " + known + ")";
       return false;
     }
-    error = kindRefusal(qualified(name), value, p->kind, p->type_lowest, p->type_highest, p->choices);
-    if (!error.empty()) return false;
+    *error = kindRefusal(qualified(name), value, p->kind, p->type_lowest, p->type_highest, p->choices);
+    if (!error->empty()) return false;
     p->set(s, value);
     return true;
   }

@@ -40,6 +40,14 @@ struct Pose2 {
   static Pose2 between(const Pose2& from, const Pose2& to) { return from.inverse().compose(to); }
 };
 
+/// The pose a fraction u in [0, 1] of the way from `a` to `b`: x, y linear, the yaw along the
+/// shorter turn (less than half a turn between the two is assumed), wrapped to (-pi, pi].
+/// The one pose interpolation of binloc: the component's pose history and the replay's
+/// trajectory both use it, so the robot and the replay see the same pose between samples.
+inline Pose2 interpolatePose(const Pose2& a, const Pose2& b, double u) {
+  return {a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), wrapAngle(a.yaw + u * angleDiff(b.yaw, a.yaw))};
+}
+
 /// The motion of a body that holds the twist (vx, vy, wz), given in its own frame, for dt:
 /// the exact SE(2) exponential (an arc, not a straight step), so integrating a constant twist
 /// in many small steps or in one gives the same pose.

@@ -30,9 +30,9 @@ std::string validate(const Attributes& a, const std::vector<std::string>& strate
 
 /// Sets attribute `name` of `a` to `value`; false (and `error` says why) for an unknown name.
 /// The caller still runs validate() on the result.
-bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string& error);
+bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string* error);
 /// Sets the strategy name; false when it does not fit.
-bool setStrategyName(Attributes& a, const std::string& name, std::string& error);
+bool setStrategyName(Attributes& a, const std::string& name, std::string* error);
 
 }  // namespace component
 }  // namespace binloc

@@ -44,9 +44,6 @@ class AudioAccumulator {
   /// time of its centre sample (s, on the stamps' clock).
   double takeWindow(float* out);
 
-  /// Whether the window of the last takeWindow() holds a non-finite sample.
-  bool lastWindowNonFinite() const { return last_window_nonfinite_; }
-
   std::size_t windowFrames() const { return window_frames_; }
   double sampleRate() const { return sample_rate_; }
   /// CLOCK_MONOTONIC arrival of the newest chunk (0 before the first).
@@ -70,8 +67,6 @@ class AudioAccumulator {
   std::uint64_t ref_index_ = 0;
   std::int64_t last_arrival_ns_ = 0;
   std::uint64_t gaps_ = 0;
-  std::uint64_t nonfinite_end_ = 0;  // sample index just after the newest non-finite frame (0: none)
-  bool last_window_nonfinite_ = false;
   std::uint64_t nonfinite_chunks_ = 0, nonfinite_samples_ = 0;
 };
 

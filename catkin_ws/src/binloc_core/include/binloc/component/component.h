@@ -105,7 +105,7 @@ class Component : private ActivityCodels {
   // ---- services (any non-real-time thread) ----
   /// Validates and queues a Localize request; returns its instance id (> 0), or 0 with `error`
   /// (an e_bad_param line) when refused.
-  std::uint32_t localize(const LocalizeGoal& goal, std::string& error);
+  std::uint32_t localize(const LocalizeGoal& goal, std::string* error);
   /// Interrupts the running Localize (function Stop, or a cancel of that instance).
   void interruptLocalize(std::uint32_t instance = 0);
   void reset();
@@ -178,7 +178,8 @@ class Component : private ActivityCodels {
   std::int64_t newest_arrival_ns_ = 0, newest_chunk_period_ns_ = 0;
   std::int64_t last_audio_ns_ = 0;
   std::uint64_t windows_ = 0, filter_steps_ = 0, tf_misses_ = 0, late_chunk_waits_ = 0;
-  std::uint64_t nonfinite_windows_ = 0, silent_windows_ = 0, nonfinite_inputs_ = 0, posterior_rejections_ = 0;
+  std::uint64_t nonfinite_inputs_ = 0, posterior_rejections_ = 0;
+  RefusedWindows refused_windows_;
   FilterHealth filter_health_;
   Exception last_gap_, last_tf_miss_, last_exception_;
   bool head_pose_known_ = false;

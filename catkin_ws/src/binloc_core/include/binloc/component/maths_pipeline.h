@@ -39,11 +39,11 @@ class MathsPipeline : public Pipeline {
   std::size_t windowFrames() const override { return chain_.windowFrames(); }
   std::vector<std::string> strategies() const override;
 
-  void estimate(const float* interleaved, LikelihoodPort& out) override;
-  void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) override;
+  void estimate(const float* interleaved, LikelihoodPort* out) override;
+  void filter(double t, const Pose2& head_in_odom, PosteriorPort* out) override;
   void resetFilter() override { chain_.reset(); }
   void selectStrategy(const char* name) override { controller_.setStrategy(name); }
-  void control(const JointArray& joints, CommandPort& out) override;
+  void control(const JointArray& joints, CommandPort* out) override;
   void resetControl() override { controller_.reset(); }
 
   const GmSrUkf& gmSrUkf() const { return filter_; }

@@ -25,12 +25,12 @@ class Pipeline {
   virtual std::vector<std::string> strategies() const = 0;
 
   /// Stage 1 on one window of interleaved stereo frames; fills `out` except its header.
-  virtual void estimate(const float* interleaved, LikelihoodPort& out) = 0;
+  virtual void estimate(const float* interleaved, LikelihoodPort* out) = 0;
   /// Stage 2 for the window last estimated, whose centre is at time t (s), with the head at
   /// `head_in_odom` then: predicts by the head motion since the previous filtered window, then
   /// updates when stage 1 heard the source (the chain's rule, binloc/pipeline/stage_chain.h);
   /// fills `out` except its header and head pose. A window without a head pose is not filtered.
-  virtual void filter(double t, const Pose2& head_in_odom, PosteriorPort& out) = 0;
+  virtual void filter(double t, const Pose2& head_in_odom, PosteriorPort* out) = 0;
   /// Forgets the posterior and the previous window (it self-initialises again).
   virtual void resetFilter() = 0;
 
@@ -38,7 +38,7 @@ class Pipeline {
   virtual void selectStrategy(const char* name) = 0;
   /// Stage 3: the command for the next control period, from the current posterior;
   /// `joints` is the head's joint state (positions, rad). Fills `out` except its header.
-  virtual void control(const JointArray& joints, CommandPort& out) = 0;
+  virtual void control(const JointArray& joints, CommandPort* out) = 0;
   /// Forgets the controller's memory (previous command, for the acceleration limits).
   virtual void resetControl() = 0;
 };

@@ -11,6 +11,7 @@
 #include "binloc/common/pose2.h"
 #include "binloc/component/exception.h"
 #include "binloc/filter/filter_health.h"
+#include "binloc/pipeline/window_refusal.h"
 #include "binloc/rt/task_stats.h"
 
 namespace binloc {
@@ -37,6 +38,7 @@ struct LikelihoodPort {
   std::size_t peak_count = 0;
   std::array<double, kMaxPeaks> peak_azimuth{}, peak_log_likelihood{};
   bool valid = false;  // stage 1 analysed the window (false: non-finite samples or digital silence)
+  WindowRefusal refusal = WindowRefusal::kNone;  // why it did not
   bool active = false;
   double statistic = 0.0, threshold = 0.0, noise_variance = 0.0;
 };

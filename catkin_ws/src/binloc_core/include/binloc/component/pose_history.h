@@ -24,7 +24,7 @@ class PoseHistory {
 
   /// The pose at time t: interpolated between the two poses around t, or the nearest end pose
   /// when t lies outside the history by at most `tolerance` seconds. False when unknown.
-  bool at(double t, double tolerance, Pose2& pose) const;
+  bool at(double t, double tolerance, Pose2* pose) const;
   std::size_t size() const { return count_; }
 
  private:

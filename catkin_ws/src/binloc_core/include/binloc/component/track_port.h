@@ -15,7 +15,7 @@ namespace component {
 /// under `front_back_resolved_weight`. An uninitialised filter gives an uninitialised track
 /// with no hypotheses and zeros (the port's buffer would still hold an older step's numbers).
 void writeTrack(const GmSrUkf& filter, double front_back_resolved_weight, std::array<int, kMaxHypotheses>& order,
-                TrackValue& out);
+                TrackValue* out);
 
 }  // namespace component
 }  // namespace binloc

@@ -6,7 +6,7 @@
 //            linear in s, so each factor is rotated exactly; w = odometry error + source motion.
 //   update:  the window's likelihood mixture sum_j c_j N(theta; mu_j, sigma_j^2) with
 //            theta = atan2(y, x); every (hypothesis i, component j) pair gets a square-root UKF
-//            update and the weight w_i c_j N(mu_j; theta_hat_ij, S_ij + sigma_j^2); then prune,
+//            update and the weight w_i c_j N(mu_j; theta_hat_ij, S_ij), S_ij = P_zz,ij + sigma_j^2; then prune,
 //            merge, and keep the heaviest.
 //   The first non-empty update self-initialises the mixture along each peak's bearing; a window
 //   that no hypothesis can explain is gated out, and a run of them starts the filter over.

@@ -77,13 +77,13 @@ struct LikelihoodMixtureParams {
 /// (flat) gives an empty mixture: no information. Non-finite log-likelihood values never form
 /// or shape a peak, so every component is finite; NaN and +inf are counted in out.invalid_points.
 void approximateLikelihood(const std::vector<double>& azimuth, const std::vector<double>& log_likelihood,
-                           const LikelihoodMixtureParams& params, LikelihoodMixture& out);
+                           const LikelihoodMixtureParams& params, LikelihoodMixture* out);
 
 inline LikelihoodMixture approximateLikelihood(const std::vector<double>& azimuth,
                                                const std::vector<double>& log_likelihood,
                                                const LikelihoodMixtureParams& params) {
   LikelihoodMixture out;
-  approximateLikelihood(azimuth, log_likelihood, params, out);
+  approximateLikelihood(azimuth, log_likelihood, params, &out);
   return out;
 }
 

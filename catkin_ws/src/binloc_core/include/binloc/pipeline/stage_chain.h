@@ -34,15 +34,9 @@
 #include "binloc/hrtf/hrtf_set.h"
 #include "binloc/likelihood/azimuth_estimator.h"
 #include "binloc/likelihood/params.h"
+#include "binloc/pipeline/window_refusal.h"
 
 namespace binloc {
-
-/// Windows stage 1 refused (WindowResult::valid false), by cause: the filter only predicted
-/// through them.
-struct RefusedWindows {
-  size_t nonfinite = 0;  ///< holding a NaN or Inf sample
-  size_t silent = 0;     ///< digital silence, or no energy in the analysis band (a DC offset alone)
-};
 
 class StageChain {
  public:
@@ -78,6 +72,8 @@ class StageChain {
   /// Of estimate(), nats; NaN before initialisation.
   double entropy() const { return filter_.entropy(); }
   const RefusedWindows& refusedWindows() const { return refused_; }
+  /// Why stage 1 refused the window analyse() last saw (kNone: it did not).
+  WindowRefusal lastRefusal() const { return last_refusal_; }
   /// Windows analysed so far.
   size_t windows() const { return windows_; }
 
@@ -88,6 +84,7 @@ class StageChain {
   const WindowResult* window_ = nullptr;  // the estimator's result of the last analyse()
   LikelihoodMixture mixture_;
   RefusedWindows refused_;
+  WindowRefusal last_refusal_ = WindowRefusal::kNone;
   size_t windows_ = 0;
   bool have_previous_ = false;
   double previous_t_ = 0.0;
