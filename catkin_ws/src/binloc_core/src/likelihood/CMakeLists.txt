@@ -3,14 +3,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Boost REQUIRED)  # header-only Boost.Random: the null-law calibration's normals
 
-add_library(binloc_likelihood azimuth_crb.cpp azimuth_estimator.cpp gamma_law.cpp params.cpp stft_noise_law.cpp)
+add_library(binloc_likelihood azimuth_crb.cpp azimuth_estimator.cpp gamma_law.cpp noise_model.cpp params.cpp stft_noise_law.cpp)
 target_link_libraries(binloc_likelihood PUBLIC binloc_hrtf binloc_common Eigen3::Eigen PkgConfig::FFTW3 PRIVATE Boost::headers)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_likelihood
     ${PROJECT_SOURCE_DIR}/test/likelihood/test_gamma_law.cpp
     ${PROJECT_SOURCE_DIR}/test/likelihood/test_stft_noise_law.cpp
-    ${PROJECT_SOURCE_DIR}/test/likelihood/test_azimuth_estimator.cpp)
+    ${PROJECT_SOURCE_DIR}/test/likelihood/test_azimuth_estimator.cpp
+    ${PROJECT_SOURCE_DIR}/test/likelihood/test_noise_model.cpp)
   target_link_libraries(test_likelihood binloc_likelihood binloc_render gtest_main)
   # Own executable: it replaces the global operator new to count allocations.
   catkin_add_gtest(test_likelihood_no_allocation ${PROJECT_SOURCE_DIR}/test/likelihood/test_likelihood_no_allocation.cpp)

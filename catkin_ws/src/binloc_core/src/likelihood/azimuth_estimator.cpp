@@ -106,24 +106,15 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
         model_[(6 * g + 2 * m + 1) * k + f] = cd(0.0, -0.5) * (x - mirror);
       }
     }
-    HrtfBins h;
-    h.left.assign(model_.begin() + static_cast<long>(6 * g * k), model_.begin() + static_cast<long>((6 * g + 1) * k));
-    h.right.assign(model_.begin() + static_cast<long>((6 * g + 1) * k),
-                   model_.begin() + static_cast<long>((6 * g + 2) * k));
-    for (size_t f = 0; f < k; ++f) {
-      const double norm2 = std::norm(h.left[f]) + std::norm(h.right[f]);
-      const cd c = h.right[f] * std::conj(h.left[f]) / norm2;
-      // |Y_L H_R - Y_R H_L|^2/|H|^2 = |H_R|^2 |Y_L|^2 + |H_L|^2 |Y_R|^2 - 2 Re(H_R conj(H_L) Y_L conj(Y_R)), / |H|^2
-      weights_(g, f) = std::norm(h.right[f]) / norm2;
-      weights_(g, k + f) = std::norm(h.left[f]) / norm2;
-      weights_(g, 2 * k + f) = -2.0 * c.real();
-      weights_(g, 3 * k + f) = 2.0 * c.imag();
-    }
   }
   withFftwPlanner([&] { fftw_destroy_plan(model_plan); });
   fftw_free(packed);
   fftw_free(packed_bins);
   cross_spectra_.setZero(static_cast<Eigen::Index>(4 * k));
+  products_.setZero(static_cast<Eigen::Index>(4 * k));
+  noise_spectra_.setZero(static_cast<Eigen::Index>(4 * k));
+  noise_ = NoiseModel(k, params_.noise_shape_adaptation, params_.noise_max_coherence);
+  learning_windows_ = static_cast<size_t>(std::lround(params_.noise_learning_s / params_.window_s));
   residual_.setZero(static_cast<Eigen::Index>(grid));
   peak_index_.reserve(grid);
   left_bins_.assign(k, 0.0);
@@ -139,6 +130,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
     for (int d = -max_shift_; d <= max_shift_; ++d)
       rotation_.push_back(std::polar(1.0, 2.0 * kPi * static_cast<double>(bin_lo_ + f) * d / static_cast<double>(n)));
 
+  rebuildWeights();  // white (Q = I): the null-law calibration below assumes it
   result_.azimuth = hrtf.azimuths();
   result_.log_likelihood.assign(grid, 0.0);
   result_.peak_azimuth.reserve(params_.max_peaks);
@@ -158,6 +150,20 @@ AzimuthEstimator::~AzimuthEstimator() {
 
 void AzimuthEstimator::reset() {
   noise_variance_bin_ = params_.initial_noise_variance > 0.0 ? params_.initial_noise_variance * window_energy_ : 0.0;
+  noise_.reset();
+  rebuildWeights();
+  windows_seen_ = 0;
+  residual_ratio_ = 1.0;
+  change_cusum_ = 0.0;
+}
+
+// Capture weights of every grid direction under the noise model's current whitening.
+void AzimuthEstimator::rebuildWeights() {
+  const size_t k = bins();
+  for (Eigen::Index g = 0; g < weights_.rows(); ++g) {
+    const cd* h = model_.data() + 6 * static_cast<size_t>(g) * k;
+    noise_.captureWeights(h, h + k, weights_.row(g));
+  }
 }
 
 // Null law of the statistic: under white noise of variance s2 per sample the band STFT
@@ -197,8 +203,9 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
   const Eigen::VectorXf scale = ldlt.vectorD().cwiseMax(0.0).cwiseSqrt().cast<float>();
   const Eigen::MatrixXf lower = Eigen::MatrixXd(ldlt.matrixL()).cast<float>();
   // The batch products run in single precision (twice the SIMD width; the statistic's rounding
-  // error is ~1e-5 of its spread), and the residual uses w_LL + w_RR = 1 (|H_R|^2 + |H_L|^2 =
-  // |H|^2): residual = sum S_RR + [w_LL, w_re, w_im] [S_LL - S_RR; Re S_LR; Im S_LR].
+  // error is ~1e-5 of its spread), and the white capture weights (Q = I at construction) have
+  // w_LL + w_RR = 1 (|H_L|^2 + |H_R|^2 = |H|^2): capture = sum S_RR + [w_LL, w_re, w_im]
+  // [S_LL - S_RR; Re S_LR; Im S_LR].
   const size_t n = params_.calibration_windows, batch = 250, k = bins();
   const auto kk = static_cast<Eigen::Index>(k);
   Eigen::MatrixXf weights(weights_.rows(), 3 * kk);
@@ -208,7 +215,7 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
   boost::random::mt19937 rng(params_.calibration_seed);
   boost::random::normal_distribution<float> normal;
   Eigen::MatrixXf draws(dim, 2 * batch), coefficients, spectra(3 * kk, batch), residuals;
-  std::vector<double> total(batch), right(batch);
+  std::vector<double> right(batch);
   double sum = 0.0, sum2 = 0.0, sum3 = 0.0;
   for (size_t start = 0; start < n; start += batch) {
     const auto m = static_cast<Eigen::Index>(std::min(batch, n - start));
@@ -229,14 +236,13 @@ void AzimuthEstimator::calibrateNullLaw(const StftNoiseLaw& law) {
       }
       const auto u = static_cast<size_t>(w);
       right[u] = cross_spectra_.segment(kk, kk).sum();
-      total[u] = cross_spectra_.head(kk).sum() + right[u];
       spectra.col(w) << (cross_spectra_.head(kk) - cross_spectra_.segment(kk, kk)).cast<float>(),
           cross_spectra_.tail(2 * kk).cast<float>();
     }
     residuals.noalias() = weights * spectra.leftCols(m);
     for (Eigen::Index w = 0; w < m; ++w) {
       const auto u = static_cast<size_t>(w);
-      const double t = (total[u] - right[u] - residuals.col(w).minCoeff()) / window_energy_;
+      const double t = (right[u] + residuals.col(w).maxCoeff()) / window_energy_;
       sum += t;
       sum2 += t * t;
       sum3 += t * t * t;
@@ -308,8 +314,17 @@ double AzimuthEstimator::analyse(const float* x, int shift) {
     }
     addFrame(band_[0].data() + t * k, band_[1].data() + t * k, shift);
   }
-  residual_.noalias() = weights_ * cross_spectra_;
+  whiten();
   return cross_spectra_.head(static_cast<Eigen::Index>(2 * k)).sum();
+}
+
+// Whitened residual per direction from the cross-spectral sums: tr(Q S) minus the captured
+// energy W (Q S Q) (noise_model.h).
+void AzimuthEstimator::whiten() {
+  noise_.whitenedProducts(cross_spectra_, &products_);
+  whitened_total_ = noise_.whitenedEnergy(cross_spectra_);
+  residual_.noalias() = -weights_ * products_;
+  residual_.array() += whitened_total_;
 }
 
 // The per-bin model Y = H S is the zeroth order of the windowed convolution: with the frame
@@ -325,26 +340,35 @@ double AzimuthEstimator::analyse(const float* x, int shift) {
 // expansion of (l -+ shift)^m; all responses are taken times e^{j w a}, a common factor. A
 // common delay of both ears (the propagation) changes the H_m by multiples of lower orders,
 // which leaves the residual unchanged, so the HRIRs' time origin does not matter.
+// The least squares and the residual are those of the noise model's metric <a, b> = a^H Q b
+// (noise_model.h), in the frame of the rotated cross-spectra: the right ear's data times
+// e^{-j w d}, so that the responses are the unshifted ones (Q is learnt there); for Q = I the
+// residual is |z_L u_R - z_R u_L|^2 / |u|^2.
 double AzimuthEstimator::correctedResidual(const cd* h, int shift) const {
   const size_t k = bins(), column = static_cast<size_t>(shift + max_shift_);
   const double a = std::floor(shift / 2.0), b = shift - a;  // left frames a earlier, right b later
   double sum = 0.0;
   for (size_t f = 0; f < k; ++f) {
-    const cd rotation = rotation_[f * rotation_stride_ + column];
+    const cd derotation = std::conj(rotation_[f * rotation_stride_ + column]);
     const cd hl = h[f], hr = h[k + f], h1l = h[2 * k + f], h1r = h[3 * k + f], h2l = h[4 * k + f], h2r = h[5 * k + f];
-    // Responses of the shifted frames' effective HRIRs h_L(l - a), h_R(l + b), times e^{j w a}.
-    const cd u_left = hl, u_right = hr * rotation;
-    const cd v_left = h1l + a * hl, v_right = (h1r - b * hr) * rotation;
-    const cd q_left = h2l + 2.0 * a * h1l + a * a * hl, q_right = (h2r - 2.0 * b * h1r + b * b * hr) * rotation;
-    const double norm2 = std::norm(u_left) + std::norm(u_right);
+    // Responses of the shifted frames' effective HRIRs h_L(l - a), h_R(l + b), times e^{j w a}
+    // and, for the right ear, e^{-j w d}.
+    const cd u_left = hl, u_right = hr;
+    const cd v_left = h1l + a * hl, v_right = h1r - b * hr;
+    const cd q_left = h2l + 2.0 * a * h1l + a * a * hl, q_right = h2r - 2.0 * b * h1r + b * b * hr;
+    const auto inner = [this, f](cd x_left, cd x_right, cd y_left, cd y_right) {
+      return noise_.inner(f, x_left, x_right, y_left, y_right);
+    };
+    const double norm2 = inner(u_left, u_right, u_left, u_right).real();
     for (size_t t = 0; t < stft_frames_; ++t) {
       const size_t i = t * k + f;
-      const cd c = (std::conj(u_left) * curvature_[0][i] + std::conj(u_right) * curvature_[1][i]) / norm2;
-      const cd slope_left = slope_[0][i] - v_left * c, slope_right = slope_[1][i] - v_right * c;
-      const cd s1 = (std::conj(u_left) * slope_left + std::conj(u_right) * slope_right) / norm2;
+      const cd c = inner(u_left, u_right, curvature_[0][i], derotation * curvature_[1][i]) / norm2;
+      const cd slope_left = slope_[0][i] - v_left * c, slope_right = derotation * slope_[1][i] - v_right * c;
+      const cd s1 = inner(u_left, u_right, slope_left, slope_right) / norm2;
       const cd z_left = band_[0][i] - v_left * s1 - 0.5 * q_left * c,
-               z_right = band_[1][i] - v_right * s1 - 0.5 * q_right * c;
-      sum += std::norm(z_left * u_right - z_right * u_left) / norm2;
+               z_right = derotation * band_[1][i] - v_right * s1 - 0.5 * q_right * c;
+      sum +=
+          inner(z_left, z_right, z_left, z_right).real() - std::norm(inner(u_left, u_right, z_left, z_right)) / norm2;
     }
   }
   return sum;
@@ -440,6 +464,7 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   const auto refuse = [this, &r]() -> const WindowResult& {
     r.valid = false;
     r.active = false;
+    r.noise_changed = false;
     r.statistic = 0.0;
     std::fill(r.log_likelihood.begin(), r.log_likelihood.end(), 0.0);
     r.best_azimuth = 0.0;
@@ -454,7 +479,6 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   }
   if (!finite || !(energy > 0.0) || !std::isfinite(energy)) return refuse();
 
-  const size_t k = bins();
   // Activity statistic: the energy captured by the best direction on the frame grid (first
   // pass), whose law calibrateNullLaw simulates exactly. The realignment serves the likelihood;
   // for detection it would recover a fraction ~(pi d / N)^2 <= 4e-3 of a lateral source's
@@ -466,14 +490,13 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   // of the whole is float rounding, not signal; at 0 the noise variance below would be 0/0.
   if (!(grid_total > 1e-12 * window_energy_ * energy)) return refuse();
   r.valid = true;
-  const double captured = grid_total - residual_.minCoeff(&best);
-  const double total = realign(x, best, grid_total);
+  const double captured = whitened_total_ - residual_.minCoeff(&best);
+  const double noise_total = whitened_total_;  // the first pass's, whose spectra the noise is learnt from
+  noise_spectra_ = cross_spectra_;
+  realign(x, best, grid_total);
   const double min_residual = residual_[best];
   r.alignment_samples = alignment_;
-
-  // Noise variance: initial estimate from the residual (noise only, 1 complex dof per bin).
-  if (!(noise_variance_bin_ > 0.0))
-    noise_variance_bin_ = std::max(min_residual, 1e-30 * total) / static_cast<double>(k * stft_frames_);
+  if (!(noise_variance_bin_ > 0.0)) noise_variance_bin_ = initialNoiseVariance(captured, noise_total, min_residual);
 
   // L = -residual / s2, normalised to a max of 0, refined argmax, peaks.
   const size_t grid = r.log_likelihood.size();
@@ -488,13 +511,65 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
 
   // Activity: energy captured by the best direction against its noise-only gamma law.
   r.statistic = captured / noise_variance_bin_;
-  r.active = r.statistic > threshold_;
-  if (!r.active) {
-    const double a = params_.noise_adaptation;
-    noise_variance_bin_ = (1.0 - a) * noise_variance_bin_ + a * total / static_cast<double>(2 * k * stft_frames_);
-  }
+  ++windows_seen_;
+  r.active = r.statistic > threshold_ && windows_seen_ > learning_windows_;
+  learnNoise(r, noise_total, min_residual);
   r.noise_variance = noise_variance_bin_ / window_energy_;
   return r;
+}
+
+// The first window's noise level s2. Its residual (the part no direction explains) is noise
+// only under the model whether a source is on or not, but its expectation is not the same:
+// K s2 (K = bins x frames) behind a source, whose direction takes one of the two complex
+// degrees of freedom per bin; (2K - E[statistic]) s2 under noise only, since the best direction
+// then captures more than one degree of freedom's worth (~11 of 70 at the defaults): dividing
+// by K there put s2 16% low, the false-alarm rate at ~3% instead of 0.1% (more when the window
+// was quieter than the average), and kept it there for as long as a source stayed active, since
+// active windows do not teach the level. Which case holds is decided by the statistic measured
+// against the window's own level (total / 2K), which a noise-only window keeps below the
+// threshold (its level is unbiased, the statistic's law lies below the calibrated one).
+double AzimuthEstimator::initialNoiseVariance(double captured, double total, double min_residual) const {
+  const double dof = static_cast<double>(bins() * stft_frames_);
+  const bool noise_only = captured * 2.0 * dof <= threshold_ * total;
+  const double expected = noise_only ? 2.0 * dof - (null_location_ + null_shape_ * null_scale_) : dof;
+  return std::max(min_residual, 1e-30 * total) / expected;
+}
+
+// Learns the noise from this window (whitened energy `total` of the first pass and the
+// residual at the best direction, both in the noise model's whitened units):
+// - the level, re-learnt from the residual when that stays (over ~5 windows) noise_relearn_ratio
+//   times above the K s2 the model predicts behind a source (the most it predicts): the noise
+//   got louder while every window looked active, which the noise-only windows alone would never
+//   teach, or the source's misfit to the model (a loud source's residual is mostly the STFT
+//   model's error) outweighs the noise, which the likelihood then counts as noise, as the first
+//   window's estimate already does;
+// - from noise-only windows (and every window of the learning period, which weigh 1/n), the
+//   level (forgetting factor noise_adaptation) and the cross-spectrum's shape (NoiseModel), with
+//   a CUSUM on the standardised statistic of those windows: a noise whose structure the model
+//   does not hold yet (babble starting) raises it, and the shape is then learnt afresh.
+void AzimuthEstimator::learnNoise(const WindowResult& r, double total, double min_residual) {
+  const double dof = static_cast<double>(bins() * stft_frames_), a = params_.noise_adaptation;
+  result_.noise_changed = false;
+  constexpr double kResidualAveraging = 0.2;  // ~5 windows: a level step is followed in a few
+  residual_ratio_ += kResidualAveraging * (min_residual / (dof * noise_variance_bin_) - residual_ratio_);
+  if (residual_ratio_ > params_.noise_relearn_ratio) {
+    noise_variance_bin_ *= residual_ratio_;
+    residual_ratio_ = 1.0;
+    noise_.relearn();
+    result_.noise_changed = true;
+  }
+  const bool learning = windows_seen_ <= learning_windows_;
+  if (r.active) return;
+  const double null_mean = null_location_ + null_shape_ * null_scale_, null_sd = std::sqrt(null_shape_) * null_scale_;
+  change_cusum_ = std::max(0.0, change_cusum_ + (r.statistic - null_mean) / null_sd - 0.5);
+  if (change_cusum_ > params_.noise_change_threshold) {
+    change_cusum_ = 0.0;
+    noise_.relearn();
+    result_.noise_changed = true;
+  }
+  const double w = learning ? std::max(a, 1.0 / static_cast<double>(windows_seen_)) : a;
+  noise_variance_bin_ = (1.0 - w) * noise_variance_bin_ + w * total / (2.0 * dof);
+  if (noise_.learn(noise_spectra_)) rebuildWeights();
 }
 
 void AzimuthEstimator::findPeaks() {

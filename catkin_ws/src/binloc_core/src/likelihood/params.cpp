@@ -21,6 +21,16 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
                 "forgetting factor of the noise variance per inactive window")
           .real("initial_noise_variance", &P::initial_noise_variance, anyFinite(), "",
                 "initial noise variance per ear (float samples squared); <= 0: estimated from the first window")
+          .real("noise_shape_adaptation", &P::noise_shape_adaptation, closed(0.0, 1.0), "",
+                "forgetting factor of the noise's interaural cross-spectrum per noise-only window; 0: white noise")
+          .real("noise_max_coherence", &P::noise_max_coherence, closedOpen(0.0, 1.0), "",
+                "upper bound of the learnt interaural coherence of the noise")
+          .real("noise_learning_s", &P::noise_learning_s, atLeast(0.0), "s",
+                "start-up time whose windows are noise by declaration (listen to the room first)")
+          .real("noise_relearn_ratio", &P::noise_relearn_ratio, above(1.0), "",
+                "residual over its noise-model prediction above which the noise level is re-learnt")
+          .real("noise_change_threshold", &P::noise_change_threshold, above(0.0), "",
+                "CUSUM threshold of the change detector on noise-only windows (shape re-learnt)")
           .integer("max_peaks", &P::max_peaks, atLeast(1), "", "likelihood peaks reported (front/back needs 2)")
           .integer("calibration_windows", &P::calibration_windows, atLeast(100), "",
                    "noise-only windows simulated to calibrate the detector's null law")

@@ -125,11 +125,12 @@ TEST(ParamTables, EveryControllerKeyIsReadIntoItsOwnMember) {
 TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   // The keys as the parameter files (docs, scenarios, bags' params) spell them: a key dropped
   // or renamed in a table would make a file that works refused.
-  EXPECT_EQ(
-      LikelihoodParams::table().names(),
-      (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window", "band_low_hz",
-                                "band_high_hz", "false_alarm_rate", "noise_adaptation", "initial_noise_variance",
-                                "max_peaks", "calibration_windows", "calibration_seed"}));
+  EXPECT_EQ(LikelihoodParams::table().names(),
+            (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window",
+                                      "band_low_hz", "band_high_hz", "false_alarm_rate", "noise_adaptation",
+                                      "initial_noise_variance", "noise_shape_adaptation", "noise_max_coherence",
+                                      "noise_learning_s", "noise_relearn_ratio", "noise_change_threshold", "max_peaks",
+                                      "calibration_windows", "calibration_seed"}));
   EXPECT_EQ(FilterParams::table().names(), (std::vector<std::string>{"odometry_translation_variance",
                                                                      "odometry_rotation_variance",
                                                                      "source_motion_density",

@@ -24,6 +24,11 @@
 // window without overlap. The detector's statistic is C at the BEST direction, a maximum over
 // directions, whose law is calibrated at construction (see calibrateNullLaw): a gamma law
 // shifted to match its first three moments.
+//
+// Noise that is not white or not independent between the ears (babble, a fan, an interferer
+// learnt as noise): the model above holds for the whitened data, with the noise's interaural
+// cross-spectrum learnt while no source is active (noise_model.h); L, C and the null law are
+// then those of the whitened bins, and for white independent noise exactly the above.
 #include <complex>
 #include <cstddef>
 #include <vector>
@@ -32,6 +37,7 @@
 #include <fftw3.h>
 
 #include "binloc/hrtf/hrtf_set.h"
+#include "binloc/likelihood/noise_model.h"
 #include "binloc/likelihood/params.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -53,6 +59,7 @@ struct WindowResult {
                                             ///< frame grid (before the interaural realignment)
   double threshold = 0.0;                   ///< detection threshold on the statistic (false-alarm rate)
   double noise_variance = 0.0;              ///< current noise variance per ear, sample units (after update)
+  bool noise_changed = false;               ///< the noise statistics changed: the noise model is re-learnt
   /// K_eff / K <= 1: the window and the overlap correlate the K (t,f) bins, which carry the
   /// information of K_eff independent ones (Satterthwaite dof of the fixed-direction law).
   /// log_likelihood * information_scale is the magnitude-adjusted (composite-likelihood)
@@ -91,8 +98,10 @@ class AzimuthEstimator {
   /// (exactly Gamma(K, 1) for independent bins); the statistic's law lies above it.
   double fixedDirectionShape() const { return fixed_shape_; }
   double fixedDirectionScale() const { return fixed_scale_; }
-  /// Forgets the noise variance estimate (back to the initial strategy).
+  /// Forgets the noise estimate (level and cross-spectrum: back to the initial strategy).
   void reset();
+  /// The noise model: the learnt interaural cross-spectrum's whitening.
+  const NoiseModel& noiseModel() const { return noise_; }
   const LikelihoodParams& params() const { return params_; }
 
  private:
@@ -105,6 +114,10 @@ class AzimuthEstimator {
   void computeFixedDirectionLaw(const StftNoiseLaw& law);
   void calibrateNullLaw(const StftNoiseLaw& law);
   void findPeaks();
+  void rebuildWeights();
+  void whiten();
+  double initialNoiseVariance(double captured, double total, double min_residual) const;
+  void learnNoise(const WindowResult& r, double total, double min_residual);
 
   LikelihoodParams params_;
   double sample_rate_;
@@ -115,12 +128,16 @@ class AzimuthEstimator {
   fftw_complex* spectrum_ = nullptr;  ///< fftw_malloc'd frame_length/2+1 bins
   fftw_plan plan_ = nullptr;
 
-  // Per grid direction and band bin: residual weights |H_R|^2/|H|^2, |H_L|^2/|H|^2 and the
-  // cross term H_R conj(H_L)/|H|^2, laid out as one row per direction so that
-  // residual(theta) = W * [S_LL; S_RR; Re S_LR; Im S_LR] is one matrix-vector product.
+  // Per grid direction and band bin: capture weights under the noise model's whitening Q
+  // (|H_L|^2, |H_R|^2, 2 Re c, -2 Im c) / (H^H Q H), c = conj(H_L) H_R, laid out as one row per
+  // direction so that the captured energy W * [M_LL; M_RR; Re M_LR; Im M_LR] (M = Q S Q per bin,
+  // see noise_model.h) is one matrix-vector product. Rebuilt when Q is renewed.
   Eigen::MatrixXd weights_;
   Eigen::VectorXd cross_spectra_;                             ///< per-window sums over frames, 4 * bins()
-  Eigen::VectorXd residual_;                                  ///< per direction
+  Eigen::VectorXd products_;                                  ///< Q S Q per bin, 4 * bins()
+  Eigen::VectorXd noise_spectra_;                             ///< the first pass's cross_spectra_ (for learning)
+  Eigen::VectorXd residual_;                                  ///< per direction, whitened
+  double whitened_total_ = 0.0;                               ///< sum_f tr(Q S) of the last analyse()
   std::vector<size_t> peak_index_;                            ///< scratch for peak search, capacity = grid size
   std::vector<std::complex<double>> left_bins_, right_bins_;  ///< one frame's band bins per ear
   /// Per ear, the last analyse() pass's band spectra under the window and under its first and
@@ -139,7 +156,12 @@ class AzimuthEstimator {
 
   double fixed_shape_ = 0.0, fixed_scale_ = 1.0;
   double null_location_ = 0.0, null_shape_ = 0.0, null_scale_ = 1.0, threshold_ = 0.0;
-  double noise_variance_bin_ = 0.0;  ///< <= 0: not yet initialised
+  double noise_variance_bin_ = 0.0;  ///< level s2 of the whitened noise per bin; <= 0: not yet initialised
+  NoiseModel noise_;
+  size_t learning_windows_ = 0;  ///< noise_learning_s in windows
+  size_t windows_seen_ = 0;      ///< valid windows since reset (for the learning period and 1/n weights)
+  double residual_ratio_ = 1.0;  ///< average residual over its noise-model prediction (level re-learning)
+  double change_cusum_ = 0.0;    ///< change detector on noise-only windows
   WindowResult result_;
 };
 

@@ -40,6 +40,27 @@ struct LikelihoodParams {
   /// from the first valid window's residual (the part of both ears' spectra that no direction
   /// explains, which under the model is noise only, whether a source is on or not).
   double initial_noise_variance = 0.0;
+  /// Forgetting factor of the noise's interaural cross-spectrum shape (per band bin: the
+  /// spectrum and the coherence between the ears, see noise_model.h), per noise-only window.
+  /// 0: the noise is taken as white and independent between the ears (the paper's model).
+  double noise_shape_adaptation = 0.01;
+  /// Upper bound of the learnt interaural coherence of the noise (< 1: the whitening stays finite
+  /// for a fully coherent noise).
+  double noise_max_coherence = 0.99;
+  /// The first windows of this duration after start-up (or reset) are noise by declaration: the
+  /// estimator listens to the room, learns its noise (a radio, a fan, babble: whatever is there
+  /// then becomes part of the noise and stops pulling the estimate) and reports no activity.
+  double noise_learning_s = 0.0;
+  /// Re-learn the noise level when the part of the windows that no direction explains (the
+  /// residual, noise only under the model) stays this many times above what the noise model
+  /// predicts behind a source (averaged over ~5 windows): the noise got louder while every window
+  /// looked active, which would otherwise never be learnt (or a loud source's misfit to the model
+  /// outweighs the noise: the likelihood then counts it as noise).
+  double noise_relearn_ratio = 1.5;
+  /// CUSUM threshold of the noise change detector on noise-only windows (the detection
+  /// statistic standardised by its null law, drift 0.5): above it the noise shape is re-learnt
+  /// from scratch (the statistics changed, e.g. babble started).
+  double noise_change_threshold = 10.0;
   /// Number of likelihood peaks reported (the front/back pair needs 2).
   size_t max_peaks = 4;
   /// Noise-only windows simulated at construction to calibrate the detector's null law, and
