@@ -96,17 +96,4 @@ void NoiseModel::whitenedProducts(const Eigen::VectorXd& s, Eigen::VectorXd* m) 
   }
 }
 
-void NoiseModel::captureWeights(const cd* left, const cd* right,
-                                Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const {
-  const auto k = static_cast<Eigen::Index>(bins_);
-  for (Eigen::Index f = 0; f < k; ++f) {
-    const cd l = left[f], r = right[f], c = std::conj(l) * r;
-    const double norm = inner(static_cast<size_t>(f), l, r, l, r).real();  // H^H Q H
-    row[f] = std::norm(l) / norm;
-    row[k + f] = std::norm(r) / norm;
-    row[2 * k + f] = 2.0 * c.real() / norm;
-    row[3 * k + f] = -2.0 * c.imag() / norm;
-  }
-}
-
 }  // namespace binloc

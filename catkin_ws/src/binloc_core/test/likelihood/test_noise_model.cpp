@@ -92,11 +92,10 @@ TEST(NoiseModel, WhitenedResidualIsTheGeneralisedLeastSquaresOne) {
       ys.emplace_back(draw(), draw());
       s += ys.back() * ys.back().adjoint();
     }
-    Eigen::VectorXd products(4), row(4);
+    Eigen::VectorXd products(4);
     model.whitenedProducts(spectraOf({s}), &products);
-    Eigen::Map<Eigen::RowVectorXd> weights(row.data(), 4);
-    model.captureWeights(&h[0], &h[1], weights);
-    const double capture = row.dot(products), energy = model.whitenedEnergy(spectraOf({s}));
+    const double capture = model.captureWeights(0, h[0], h[1]).dot(products),
+                 energy = model.whitenedEnergy(spectraOf({s}));
     // Independent: whiten by L^H (Q = L L^H) and fit by QR.
     const Eigen::Matrix2cd lh = Eigen::LLT<Eigen::Matrix2cd>(q).matrixL().adjoint();
     double residual = 0.0, total = 0.0;

@@ -60,10 +60,14 @@ class NoiseModel {
     return std::conj(a_left) * (precision_[i] * b_left + q * b_right) +
            std::conj(a_right) * (std::conj(q) * b_left + precision_[k + i] * b_right);
   }
-  /// The capture weights of a direction with band responses `left`, `right` (bins each) under
-  /// the current Q, into `row` (4 * bins, the cross-spectral layout).
-  void captureWeights(const std::complex<double>* left, const std::complex<double>* right,
-                      Eigen::Ref<Eigen::RowVectorXd, 0, Eigen::InnerStride<>> row) const;
+  /// The capture weights of a direction whose band responses at bin f are `left`, `right` under
+  /// the current Q: (|H_L|^2, |H_R|^2, 2 Re c, -2 Im c) / (H^H Q H), the coefficients of
+  /// (M_LL, M_RR, Re M_LR, Im M_LR) at bin f in the captured energy.
+  Eigen::Vector4d captureWeights(size_t f, std::complex<double> left, std::complex<double> right) const {
+    const std::complex<double> c = std::conj(left) * right;
+    const double norm = inner(f, left, right, left, right).real();  // H^H Q H
+    return Eigen::Vector4d(std::norm(left), std::norm(right), 2.0 * c.real(), -2.0 * c.imag()) / norm;
+  }
 
  private:
   void renewPrecision();
