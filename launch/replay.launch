@@ -5,7 +5,7 @@
        to /recorded/..., and the replayed component names its source frame binloc_source_replay,
        so that the live run's binloc_source in the bag's tf does not collide with it.
 
-         roslaunch launch/replay.launch bag:=rosbag_fixtures/rotation.bag
+         roslaunch binloc_system replay.launch bag:=rosbag_fixtures/rotation.bag
   -->
   <arg name="bag" doc="the bag to replay (recorded by sim.launch record:=..., or on the robot)"/>
   <arg name="rate" default="1.0" doc="playback rate; the component runs in real time, keep 1"/>

@@ -5,7 +5,7 @@
        the bring-up client that enables the neck and starts Localize.
        The base's driver (not part of binloc) provides odom -> base_link and takes /cmd_vel.
 
-         roslaunch launch/robot.launch audio_device:=hw:KEMAR can:=can0
+         roslaunch binloc_system robot.launch audio_device:=hw:KEMAR can:=can0
   -->
   <arg name="audio_device" default="default" doc="ALSA capture device of the binaural head (hw:CARD, plughw:...)"/>
   <arg name="sample_rate" default="44100"/>

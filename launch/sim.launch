@@ -8,8 +8,8 @@
        map -> odom -> base_link with drifting odometry, the source). A bring-up client enables
        the neck and sends one Localize goal.
 
-         roslaunch launch/sim.launch                       # rviz, info_gradient, source behind-left
-         roslaunch launch/sim.launch headless:=true record:=/tmp/run.bag strategy:=rotation
+         roslaunch binloc_system sim.launch                       # rviz, info_gradient, source behind-left
+         roslaunch binloc_system sim.launch headless:=true record:=/tmp/run.bag strategy:=rotation
   -->
   <!-- Who may drive the robot: ROS 1 has no authentication, so every node of the simulation
        listens on loopback only (the master too when roslaunch starts it: scripts/sim_record.sh
@@ -136,7 +136,7 @@
               /sim/source /sim/source_in_head /sim/head_truth /sim/neck_truth /binloc/posterior"/>
 
   <group unless="$(arg headless)">
-    <node pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/binloc.rviz"/>
+    <node pkg="rviz" type="rviz" name="rviz" args="-d $(find binloc_system)/launch/binloc.rviz"/>
     <node pkg="binloc_system" type="truth_markers.py" name="truth_markers"/>
     <node if="$(arg iso_itd)" pkg="binloc_system" type="iso_itd_markers" name="iso_itd"/>
   </group>

@@ -31,8 +31,15 @@ catkin_package(CATKIN_DEPENDS message_runtime actionlib_msgs std_msgs geometry_m
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_msgs_roundtrip test/test_roundtrip.cpp)
+  #catkin_lint: ignore_once external_directory (the LCM headers are generated into the devel space)
   target_include_directories(test_msgs_roundtrip PRIVATE ${catkin_INCLUDE_DIRS} ${LCM_OUT})
   target_link_libraries(test_msgs_roundtrip ${catkin_LIBRARIES} lcm gtest_main)
   add_dependencies(test_msgs_roundtrip ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_lcm_gen)
   catkin_add_nosetests(test/test_roundtrip.py)
 endif()
+
+# Install space: the generated LCM headers beside the generated ROS ones (include/binloc_lcm),
+# the LCM type definitions and the bag migration rules that package.xml exports.
+install(FILES ${LCM_HEADERS} DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION}/binloc_lcm)
+install(FILES ${LCM_TYPES} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/lcm)
+install(DIRECTORY migration_rules DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

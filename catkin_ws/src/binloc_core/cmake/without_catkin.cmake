@@ -2,6 +2,7 @@
 # given their plain meaning, so that src/<module>/CMakeLists.txt is one description for both
 # builds. The layout is a catkin devel space's: CLIs in devel/bin, tests in devel/lib/binloc_core.
 set(CATKIN_DEVEL_PREFIX ${PROJECT_BINARY_DIR}/devel)
+#catkin_lint: ignore_once immutable_var (this is the build without catkin, which defines none of it)
 set(CATKIN_GLOBAL_BIN_DESTINATION bin)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 

@@ -1,9 +1,9 @@
 # The ROS shell of the binloc component: the BinlocNodelet (nodelet_plugins.xml at the package
 # root) translating between ROS/LCM and binloc_component; no maths here.
-# Debian's nodelet uses the ROS 2 pluginlib headers (class_list_macros.hpp).
+# Debian's nodelet uses the ROS 2 pluginlib headers (class_list_macros.hpp), found through
+# pluginlib's own CMake package (../CMakeLists.txt; not a catkin component there).
 add_library(binloc_component_nodelet binloc_nodelet.cpp port_messages.cpp)
-target_include_directories(binloc_component_nodelet PRIVATE ${catkin_INCLUDE_DIRS} /usr/include/pluginlib
-  /usr/include/class_loader)
+target_include_directories(binloc_component_nodelet PRIVATE ${catkin_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS})
 target_link_libraries(binloc_component_nodelet binloc_component binloc_io_params ${catkin_LIBRARIES} lcm)
 add_dependencies(binloc_component_nodelet ${catkin_EXPORTED_TARGETS})
 if(TARGET binloc_msgs_lcm_gen)
@@ -15,6 +15,7 @@ if(CATKIN_ENABLE_TESTING)
   # moving head, and the LCM-mirror check.
   find_package(rostest REQUIRED)
   set(ros_test_dir ${PROJECT_SOURCE_DIR}/test/ros)
+  #catkin_lint: ignore uninstalled_target (binloc_closed_loop_world: a rostest's world, not a program of the package)
   add_executable(binloc_closed_loop_world ${ros_test_dir}/closed_loop_world.cpp)
   target_include_directories(binloc_closed_loop_world PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(binloc_closed_loop_world binloc_render ${catkin_LIBRARIES})

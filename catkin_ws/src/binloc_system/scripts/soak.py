@@ -71,10 +71,9 @@ class Soak:
 
     # ---- processes
     def launch(self):
-        root = os.environ['BINLOC_ROOT']
         self.launch_log = open(os.path.join(self.out, 'launch.log'), 'w')
         self.roslaunch = subprocess.Popen(
-            ['roslaunch', os.path.join(root, 'launch', 'sim.launch'), 'headless:=true', 'localize:=false',
+            ['roslaunch', 'binloc_system', 'sim.launch', 'headless:=true', 'localize:=false',
              'strategy:=info_gradient', 'seed:=%d' % self.args.seed],
             stdout=self.launch_log, stderr=subprocess.STDOUT, start_new_session=True)
         deadline = time.time() + 60.0

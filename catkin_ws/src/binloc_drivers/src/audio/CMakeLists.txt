@@ -11,6 +11,7 @@ add_library(binloc_audio
   test_pattern.cpp
   capture_clock.cpp
   alsa_capture.cpp)
+#catkin_lint: ignore_once external_interface_path (alsa_capture.h includes alsa/asoundlib.h)
 target_include_directories(binloc_audio PUBLIC ${ALSA_INCLUDE_DIRS})
 target_link_libraries(binloc_audio ${ALSA_LIBRARIES} rt)
 
@@ -28,7 +29,7 @@ set_target_properties(asound_module_pcm_binloc_fake PROPERTIES
 set(BINLOC_FAKE_PLUGIN_PATH ${CATKIN_DEVEL_PREFIX}/lib/libasound_module_pcm_binloc_fake.so)
 set(BINLOC_ALSA_CONFIG ${CATKIN_DEVEL_PREFIX}/share/${PROJECT_NAME}/alsa/binloc_fake.conf)
 configure_file(${PROJECT_SOURCE_DIR}/alsa/binloc_fake.conf.in ${BINLOC_ALSA_CONFIG} @ONLY)
-catkin_add_env_hooks(50.binloc_fake_audio SHELLS sh DIRECTORY ${PROJECT_SOURCE_DIR}/alsa SKIP_INSTALL)
+catkin_add_env_hooks(50.binloc_fake_audio SHELLS sh DIRECTORY ${PROJECT_SOURCE_DIR}/alsa)
 
 # Producer tool: writes test patterns into the fake card, injects faults, checks raw captures.
 add_executable(binloc_fake_audio_feeder ${PROJECT_SOURCE_DIR}/src/audio/fake_audio_feeder_main.cpp)
