@@ -1,6 +1,7 @@
 #!/bin/bash
 # Checks the C++ style, builds and runs every test (gtest, rostest, Python) in a private network
-# namespace, the fuzz smoke and the build without ROS (noros.sh), then gives the verdict with catkin_test_results
+# namespace, the fuzz smoke, the package checks (check_packages.sh: catkin_lint, declared
+# dependencies, the install space) and the build without ROS (noros.sh), then gives the verdict with catkin_test_results
 # (non-zero on any failure).
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
@@ -17,6 +18,9 @@ cd "$BINLOC_BUILD"
 # A short smoke of every fuzz harness, with every kept crash input (fuzz/regressions/).
 fuzz_status=0
 "$here/fuzz.sh" --smoke || fuzz_status=$?
+# The workspace as ROS packages: catkin_lint, declared dependencies, the install space.
+packages_status=0
+"$here/check_packages.sh" || packages_status=$?
 # The ROS-free core with plain CMake in build/noros, as on a machine without ROS.
 noros_status=0
 "$here/noros.sh" || noros_status=$?
@@ -24,4 +28,5 @@ echo
 catkin_test_results --verbose "$BINLOC_BUILD/test_results" | tail -n 40
 [ "$format_status" = 0 ] || { echo "C++ style check failed: run scripts/check_format.sh --fix"; exit 1; }
 [ "$fuzz_status" = 0 ] || { echo "fuzz smoke failed (exit $fuzz_status): see build/fuzz/*.log"; exit 1; }
+[ "$packages_status" = 0 ] || { echo "package checks failed (exit $packages_status): see build/packages/*.log"; exit 1; }
 [ "$noros_status" = 0 ] || { echo "the build without ROS failed (exit $noros_status): see build/noros/*.log"; exit 1; }

@@ -42,4 +42,6 @@ catkin_install_python(PROGRAMS scripts/binloc_plot.py scripts/localize.py script
 install(FILES scripts/soak_faults.py scripts/soak_monitor.py scripts/soak_operator.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/fifo_or_normal.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
+# launch is a symlink, which install(DIRECTORY) would copy as a link: its target's files.
+file(GLOB launch_files ${PROJECT_SOURCE_DIR}/launch/*)
+install(FILES ${launch_files} DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
