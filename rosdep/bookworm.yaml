@@ -31,7 +31,8 @@ std_msgs: [libstd-msgs-dev, python3-std-msgs]
 std_srvs: [libstd-srvs-dev, python3-std-srvs]
 tf2: [libtf2-dev]
 tf2_msgs: [libtf2-msgs-dev, python3-tf2-msgs]
-tf2_ros: [libtf2-ros-dev, python3-tf2-ros]
+# tf2-tools: the static_transform_publisher and buffer_server nodes of tf2_ros
+tf2_ros: [libtf2-ros-dev, python3-tf2-ros, tf2-tools]
 visualization_msgs: [libvisualization-msgs-dev, python3-visualization-msgs]
 xmlrpcpp: [libxmlrpcpp-dev]
 # system keys (base.yaml)

@@ -1,6 +1,6 @@
 #!/bin/bash
 # sim_record.sh OUT.bag SECONDS [sim.launch ARG:=VALUE ...]
-# Runs launch/sim.launch headless in the private network namespace, records OUT.bag and stops
+# Runs sim.launch (binloc_system) headless in the private network namespace, records OUT.bag and stops
 # SECONDS after the bring-up client sent its Localize goal (start-up time varies, so the clock
 # starts there). make demo and the bag fixtures (rosbag_fixtures/README.md) are made with it.
 set -euo pipefail
@@ -15,7 +15,7 @@ log="${bag%.bag}.log"
 "$(dirname "$0")/in_netns.sh" bash -c '
   bag=$1 seconds=$2 log=$3
   shift 3
-  roslaunch "$BINLOC_ROOT/launch/sim.launch" headless:=true record:="$bag" "$@" >"$log" 2>&1 &
+  roslaunch binloc_system sim.launch headless:=true record:="$bag" "$@" >"$log" 2>&1 &
   launch=$!
   trap "kill -INT $launch 2>/dev/null; wait $launch" EXIT
   for _ in $(seq 1200); do grep -q "localize: goal strategy" "$log" && break; sleep 0.1; done
