@@ -1,4 +1,5 @@
-# binloc_system: the nodes and tools the top-level launch files and `make demo` use (scripts/, and
+# binloc_system: the launch files (the repository's top-level launch/, this package's through the
+# launch symlink: roslaunch binloc_system sim.launch), the nodes and tools they and `make demo` use (scripts/, and
 # iso_itd_markers, drawn with the component's own ITD model), a small Python package for reading binloc bags and scoring an
 # estimate against the simulator's ground truth (src/binloc_system), and it registers the system
 # rostests whose .test files live in the repository's top-level test/ folder, next to the launch

@@ -11,6 +11,7 @@ import unittest
 
 import genpy.dynamic
 import rosbag
+import rospkg
 from binloc_msgs.msg import Posterior
 from rosbag.migration import MessageMigrator, MessageUpdateRule
 
@@ -18,7 +19,8 @@ from binloc_system.posterior_migration import TOPIC, summary
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 FIXTURES = os.path.join(HERE, '..', '..', '..', '..', 'rosbag_fixtures')
-RULE = os.path.join(HERE, '..', '..', 'binloc_msgs', 'migration_rules', 'Posterior_tracks.bmr')
+# Where binloc_msgs is (its source in a devel space, its share/ folder when installed).
+RULE = os.path.join(rospkg.RosPack().get_path('binloc_msgs'), 'migration_rules', 'Posterior_tracks.bmr')
 BAGS = ('static.bag', 'rotation.bag', 'info_gradient.bag')
 
 
