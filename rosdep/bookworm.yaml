@@ -1,4 +1,5 @@
-# The rosdep keys that binloc's package.xml files use, resolved for Debian 12 (bookworm), where
+# The rosdep keys that binloc's package.xml files use (and may use: cli11, nlohmann-json-dev,
+# dynamic_reconfigure, robot_state_publisher, python3-tqdm), resolved for Debian 12 (bookworm), where
 # rosdep cannot reach its index: scripts/check_dependencies.py checks with it that
 # debian-packages.txt installs exactly what the package.xml files declare. System and Python keys
 # are upstream's (ros/rosdistro rosdep/base.yaml and python.yaml, their `debian` entries); ROS
@@ -10,6 +11,7 @@ actionlib_msgs: [libactionlib-msgs-dev, python3-actionlib-msgs]
 catkin: [catkin]
 diagnostic_msgs: [libdiagnostic-msgs-dev, python3-diagnostic-msgs]
 diagnostic_updater: [libdiagnostic-updater-dev]
+dynamic_reconfigure: [libdynamic-reconfigure-config-init-mutex-dev, python3-dynamic-reconfigure]
 genpy: [python3-genpy]
 geometry_msgs: [libgeometry-msgs-dev, python3-geometry-msgs]
 message_generation: [ros-message-generation]
@@ -25,6 +27,7 @@ roslib: [python3-roslib]
 rospy: [python3-rospy]
 rostest: [python3-rostest]
 rosunit: [python3-rosunit]
+robot_state_publisher: [ros-robot-state-publisher]
 rviz: [rviz]
 sensor_msgs: [libsensor-msgs-dev, python3-sensor-msgs]
 std_msgs: [libstd-msgs-dev, python3-std-msgs]
@@ -38,6 +41,7 @@ xmlrpcpp: [libxmlrpcpp-dev]
 # system keys (base.yaml)
 alsa-utils: [alsa-utils]
 benchmark: [libbenchmark-dev]
+cli11: [libcli11-dev]
 eigen: [libeigen3-dev]
 # catkin builds googletest from its sources (googletest), besides the headers of gtest's key
 gtest: [libgtest-dev, googletest]
@@ -46,6 +50,7 @@ libasound2-dev: [libasound2-dev]
 libboost-dev: [libboost-dev]
 libfftw3: [libfftw3-3, libfftw3-dev]
 liblcm-dev: [liblcm-dev]
+nlohmann-json-dev: [nlohmann-json3-dev]
 libsndfile1-dev: [libsndfile1-dev]
 pkg-config: [pkg-config]
 stress-ng: [stress-ng]
@@ -59,3 +64,4 @@ python3-nose: [python3-nose]
 python3-numpy: [python3-numpy]
 python3-rospkg: [python3-rospkg]
 python3-scipy: [python3-scipy]
+python3-tqdm: [python3-tqdm]

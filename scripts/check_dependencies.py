@@ -26,7 +26,7 @@ IMPLICIT = {'catkin', 'message_runtime', 'python3-nose', 'rosunit', 'gtest'}
 # How a use is spelled -> the rosdep key.
 CMAKE_PACKAGES = {'Eigen3': 'eigen', 'yaml-cpp': 'yaml-cpp', 'ALSA': 'libasound2-dev', 'Boost': 'libboost-dev',
                   'benchmark': 'benchmark', 'PkgConfig': 'pkg-config', 'rostest': 'rostest', 'catkin': 'catkin',
-                  'pluginlib': 'pluginlib'}
+                  'pluginlib': 'pluginlib', 'CLI11': 'cli11', 'nlohmann_json': 'nlohmann-json-dev'}
 PKG_CONFIG_MODULES = {'libmysofa': 'libmysofa', 'fftw3': 'libfftw3', 'sndfile': 'libsndfile1-dev',
                       'samplerate': 'libsamplerate'}
 CMAKE_PROGRAMS = {'lcm-gen': 'liblcm-bin'}
@@ -38,10 +38,12 @@ UNDECLARABLE = {('binloc_core', 'binloc_drivers'):
 HEADERS = {'Eigen': 'eigen', 'unsupported': 'eigen', 'yaml-cpp': 'yaml-cpp', 'alsa': 'libasound2-dev',
            'boost': 'libboost-dev', 'fftw3.h': 'libfftw3', 'sndfile.h': 'libsndfile1-dev',
            'samplerate.h': 'libsamplerate', 'mysofa.h': 'libmysofa', 'gtest': 'gtest', 'benchmark': 'benchmark',
-           'lcm': 'liblcm-dev', 'ros': 'roscpp', 'binloc_lcm': 'binloc_msgs'}
+           'lcm': 'liblcm-dev', 'ros': 'roscpp', 'binloc_lcm': 'binloc_msgs', 'CLI': 'cli11',
+           'nlohmann': 'nlohmann-json-dev'}
 PYTHON_MODULES = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'matplotlib': 'python3-matplotlib',
                   'h5py': 'python3-h5py', 'yaml': 'python3-yaml', 'can': 'python3-can',
-                  'catkin_pkg': 'python3-catkin-pkg', 'rospkg': 'python3-rospkg', 'nose': 'python3-nose'}
+                  'catkin_pkg': 'python3-catkin-pkg', 'rospkg': 'python3-rospkg', 'nose': 'python3-nose',
+                  'tqdm': 'python3-tqdm'}
 PROGRAMS = {r'\bXvfb\b': 'xvfb', r"\bimport -window\b|'import', '-display'": 'imagemagick', r'\barecord\b': 'alsa-utils',
             r'\bstress-ng\b': 'stress-ng', r'\bespeak-ng\b': 'espeak-ng'}
 
