@@ -40,7 +40,7 @@ add_dependencies(binloc_can_nodelets ${catkin_EXPORTED_TARGETS})
 
 # Whole-run benchmark: command-to-frame latency and SYNC period jitter.
 add_executable(binloc_can_bench ${PROJECT_SOURCE_DIR}/bench/can_latency_jitter.cpp)
-target_link_libraries(binloc_can_bench binloc_canopen binloc_rt)
+target_link_libraries(binloc_can_bench binloc_canopen ${catkin_LIBRARIES})  # binloc_core's binloc_rt among them
 set_target_properties(binloc_can_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/bin)
 
 if(CATKIN_ENABLE_TESTING)
