@@ -45,7 +45,7 @@ PYTHON_MODULES = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'matplotli
                   'catkin_pkg': 'python3-catkin-pkg', 'rospkg': 'python3-rospkg', 'nose': 'python3-nose',
                   'tqdm': 'python3-tqdm'}
 PROGRAMS = {r'\bXvfb\b': 'xvfb', r"\bimport -window\b|'import', '-display'": 'imagemagick', r'\barecord\b': 'alsa-utils',
-            r'\bstress-ng\b': 'stress-ng', r'\bespeak-ng\b': 'espeak-ng'}
+            r'\bstress-ng\b': 'stress-ng', r'\bespeak-ng\b': 'espeak-ng', r"\brostopic (list|pub|echo)\b|'rostopic'": 'rostopic'}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"/]+)(/)?', re.M)
 PY_IMPORT = re.compile(r'(?:^|[;"\'])\s*(?:from\s+([A-Za-z_][\w]*)[\w.]*\s+import|import\s+([\w., ]+))', re.M)

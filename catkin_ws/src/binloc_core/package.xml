@@ -50,8 +50,9 @@
   <test_depend>gtest</test_depend>
   <!-- test_hrtf_set edits copies of the KEMAR SOFA file with h5py -->
   <test_depend>python3-h5py</test_depend>
-  <!-- bench/component_latency.sh (make bench) loads the other core -->
+  <!-- bench/component_latency.sh (make bench) loads the other core and waits for the master -->
   <test_depend>stress-ng</test_depend>
+  <test_depend>rostopic</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>

@@ -33,6 +33,8 @@
   <test_depend>rosgraph</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>tf2_msgs</test_depend>
+  <!-- test_can_neck_command_edges.py publishes with rostopic pub -->
+  <test_depend>rostopic</test_depend>
   <test_depend>gtest</test_depend>
   <!-- test_arecord.py captures from the fake card with arecord -->
   <test_depend>alsa-utils</test_depend>
