@@ -8,10 +8,14 @@ import math
 import os
 import re
 import subprocess
+import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "scenes"))
+import results_section  # noqa: E402  (section 5, also spliced into an existing RESULTS.md on its own)
 
 PEER_ORDER = ["stage1", "gcc_phat", "SRP_matched", "MUSIC_matched", "NormMUSIC_matched", "MUSIC_2a", "NormMUSIC_2a"]
 LABEL = {"stage1": "**our stage 1**", "gcc_phat": "GCC-PHAT + Woodworth", "SRP_matched": "pra SRP-PHAT (d matched)",
@@ -412,6 +416,15 @@ class Report:
         plt.close(fig)
         self.w("![median lateral error vs SNR](peers.png)", "")
 
+    # ---- 5. broad conditions (issue #18) ---------------------------------------------------------
+    def broad_conditions(self):
+        data = load_json(os.path.join(self.work, "scenes.json"))
+        if not data:
+            self.w(results_section.TITLE, "", "Not measured: bench/scenes/monte_carlo.py produced no results "
+                   "(see the make bench output).", "")
+            return
+        self.w(*results_section.section(data))
+
     # ---- appendix -----------------------------------------------------------------------------
     def appendix(self):
         self.w("## Appendix: every benchmark program's figures", "")
@@ -449,7 +462,8 @@ class Report:
                 "- load: " + " / ".join(f"{w}: {l}" for w, l in zip(("before", "after"), load)) +
                 f"; measurements under `nice -n {self.args.niceness}`. The machine is shared: wall times include "
                 "waiting for a core, CPU times do not; the goals on time are judged on CPU time.",
-                "- reproduce everything: `make bench` (about 10 minutes; `bench/run_bench.sh` after a build). "
+                "- reproduce everything: `make bench` (about 10 minutes, plus about 30 CPU-minutes the first time, when "
+                "section 5's scenes are rendered into bench/.scenes_cache; `bench/run_bench.sh` after a build). "
                 "Every figure below names its own command; run them from the repository root after "
                 "`. scripts/env.sh`, which sets `$BINLOC_DEVEL` and `$BINLOC_BUILD` (default catkin_ws/devel and "
                 "catkin_ws/build); `$BINLOC_BUILD/bench_peers` holds the comparison tools that bench/run_bench.sh builds.", ""]
@@ -460,6 +474,7 @@ class Report:
         self.filter_control()
         self.whole_system()
         self.scaling()
+        self.broad_conditions()
         self.appendix()
         top = self.header() + ["## Summary: the issue's goals", "", "| goal | measured | verdict | from |", "|---|---|---|---|"]
         top += [f"| {a} | {b} | {c} | `{d}` |" if d else f"| {a} | {b} | {c} | |" for a, b, c, d in self.summary]

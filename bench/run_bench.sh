@@ -8,7 +8,10 @@
 #   5. every *_bench program of the devel space and the stage-1 scaling benchmark (Google
 #      Benchmark JSON; whole-run benchmarks as text), each in the private network namespace;
 #   6. whole-system figures (bench/system.py): replay, simulator, nodelet manager memory;
-#   7. bench/report.py: RESULTS.md and the plots.
+#   7. the broad-condition Monte Carlo of issue #18 (bench/scenes/monte_carlo.py: rendered scenes
+#      through binloc_replay; the scenes are cached in bench/.scenes_cache, so only the first run
+#      renders them, about 30 CPU-minutes; BINLOC_BENCH_SCENE_SEEDS seeds per condition, default 20);
+#   8. bench/report.py: RESULTS.md and the plots.
 # BINLOC_BENCH_NICE (default 0) runs every measurement under `nice -n`, for a shared machine;
 # BINLOC_BENCH_COMPONENT_LOADS (default "none other") the component latency runs: idle machine,
 # stress-ng on the other core.
@@ -24,7 +27,7 @@ rm -rf "$work"
 mkdir -p "$work/frames" "$work/gbench" "$work/text"
 uptime > "$work/load_before.txt"
 
-step "1/7 Python environment"
+step "1/8 Python environment"
 venv="$here/.venv"
 want="$(sha256sum "$here/requirements.txt" | cut -d' ' -f1)"
 if [ ! -x "$venv/bin/python" ] || [ "$(cat "$venv/requirements.sha256" 2>/dev/null)" != "$want" ]; then
@@ -34,24 +37,24 @@ if [ ! -x "$venv/bin/python" ] || [ "$(cat "$venv/requirements.sha256" 2>/dev/nu
 fi
 py="$venv/bin/python"
 
-step "2/7 comparison tools"
+step "2/8 comparison tools"
 tools="$BINLOC_BUILD/bench_peers"
 cmake -S "$BINLOC_ROOT/catkin_ws/src/binloc_core/bench/peers" -B "$tools" -DBINLOC_DEVEL="$BINLOC_DEVEL" >"$work/tools_cmake.log" \
   || { tail -n 20 "$work/tools_cmake.log"; exit 1; }
 cmake --build "$tools" -j"${BINLOC_JOBS:-2}" >"$work/tools_build.log" || { tail -n 30 "$work/tools_build.log"; exit 1; }
 
-step "3/7 test frames"
+step "3/8 test frames"
 espeak-ng -w "$work/speech.wav" -f "$here/speech.txt"
 for snr in 0 10 20; do
   run "$tools/binloc_render_frames" --source band --snr "$snr" --windows 12 --seed 1 --out "$work/frames/frames_band_snr$snr"
   run "$tools/binloc_render_frames" --source "$work/speech.wav" --snr "$snr" --windows 12 --seed 1 --out "$work/frames/frames_speech_snr$snr"
 done
 
-step "4/7 stage 1 and the peers"
+step "4/8 stage 1 and the peers"
 run "$py" -W ignore::RuntimeWarning "$here/peers.py" --frames "$work/frames" --azimuth-cli "$(command -v binloc_azimuth)" \
   --out "$work/peers.json"
 
-step "5/7 benchmark programs"
+step "5/8 benchmark programs"
 # Benchmark programs in the devel space, and those their module left in the build tree (one per name).
 mapfile -t benches < <( { find "$BINLOC_DEVEL/lib" "$BINLOC_DEVEL/bin" -maxdepth 2 -type f -perm -u+x -name '*_bench'
   find "$BINLOC_BUILD" -path "$BINLOC_BUILD/bench_peers" -prune -o -path '*/CMakeFiles' -prune -o \
@@ -72,12 +75,16 @@ for b in "${benches[@]}"; do
   echo "bench:   $name"
 done
 
-step "6/7 whole system"
+step "6/8 whole system"
 run "$py" "$here/system.py" --render-cli "$tools/binloc_render_frames" --core "$BINLOC_ROOT/catkin_ws/src/binloc_core" \
   --netns "$BINLOC_ROOT/scripts/in_netns.sh" --work "$work/system" --out "$work/system.json" \
   --component-loads "${BINLOC_BENCH_COMPONENT_LOADS:-none other}"
 
-step "7/7 report"
+step "7/8 broad conditions (issue #18)"
+run "$py" "$here/scenes/monte_carlo.py" --replay "$BINLOC_DEVEL/bin/binloc_replay" --seeds "${BINLOC_BENCH_SCENE_SEEDS:-20}" \
+  --jobs "${BINLOC_JOBS:-2}" --nice 0 --work "$work/scenes" --json "$work/scenes.json" --md "$work/scenes.md" >/dev/null
+
+step "8/8 report"
 uptime > "$work/load_after.txt"
 "$py" "$here/report.py" --work "$work" --root "$BINLOC_ROOT" --niceness "$niceness" --out "$here/RESULTS.md"
 step "done: bench/RESULTS.md"

@@ -106,7 +106,7 @@ class HrirSet:
         d = (w @ self.delay) - ALIGN
         if extra_delay is not None:
             d = d + np.asarray(extra_delay, dtype=float)[:, None]
-        return a * np.exp(-2j * np.pi * self.freqs * d[..., None])
+        return a * phase_ramp(d, self.nfft, len(self.freqs))
 
     def impulse_responses(self, az_deg, el_deg, extra_delay):
         """[K, 2, nfft] time responses (see spectra)."""
@@ -114,6 +114,16 @@ class HrirSet:
 
     def max_delay(self):
         return float(self.delay.max())
+
+
+def phase_ramp(d, nfft, bins, split=32):
+    """exp(-2 pi i k d / nfft) for k = 0 .. bins-1, for every delay in d [...]: as the product of
+    exp over k // split and k % split, 2 sqrt(bins) complex exponentials per delay instead of
+    bins (the exponentials dominated the renderer's time)."""
+    k = np.arange(bins)
+    hi, lo = np.divmod(k, split)
+    step = -2j * np.pi * np.asarray(d)[..., None] / nfft
+    return np.exp(step * (split * np.arange(hi[-1] + 1)))[..., hi] * np.exp(step * np.arange(split))[..., lo]
 
 
 def resample(x, ratio, axis=-1):
