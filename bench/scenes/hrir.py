@@ -57,7 +57,8 @@ class HrirSet:
         self.delay = onset_delay(ir)  # [M, 2], samples
         f = np.fft.rfftfreq(nfft)  # cycles per sample
         spec = np.fft.rfft(ir, nfft, axis=-1)
-        self.aligned = spec * np.exp(2j * np.pi * f * (self.delay[..., None] - ALIGN))  # [M, 2, F]
+        # single precision from here on: the scenes are written as float32, and it halves the cost
+        self.aligned = (spec * np.exp(2j * np.pi * f * (self.delay[..., None] - ALIGN))).astype(np.complex64)  # [M, 2, F]
         self.freqs = f
         self.az = np.mod(pos[:, 0], 360.0)
         self.el = np.round(pos[:, 1], 6)
@@ -110,7 +111,7 @@ class HrirSet:
 
     def impulse_responses(self, az_deg, el_deg, extra_delay):
         """[K, 2, nfft] time responses (see spectra)."""
-        return np.fft.irfft(self.spectra(az_deg, el_deg, extra_delay), self.nfft, axis=-1)
+        return np.fft.irfft(self.spectra(az_deg, el_deg, extra_delay).astype(complex), self.nfft, axis=-1)
 
     def max_delay(self):
         return float(self.delay.max())
@@ -122,8 +123,9 @@ def phase_ramp(d, nfft, bins, split=32):
     bins (the exponentials dominated the renderer's time)."""
     k = np.arange(bins)
     hi, lo = np.divmod(k, split)
-    step = -2j * np.pi * np.asarray(d)[..., None] / nfft
-    return np.exp(step * (split * np.arange(hi[-1] + 1)))[..., hi] * np.exp(step * np.arange(split))[..., lo]
+    step = (-2j * np.pi * np.asarray(d)[..., None] / nfft).astype(np.complex64)
+    coarse = np.exp(step * np.float32(split) * np.arange(hi[-1] + 1, dtype=np.float32))
+    return coarse[..., hi] * np.exp(step * np.arange(split, dtype=np.float32))[..., lo]
 
 
 def resample(x, ratio, axis=-1):

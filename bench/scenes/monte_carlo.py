@@ -30,7 +30,7 @@ sys.path.insert(0, here)
 import conditions  # noqa: E402
 import score  # noqa: E402
 
-RENDER_VERSION = "1"  # bump when the renderer's output changes: cached scenes are re-rendered
+RENDER_VERSION = "2"  # bump when the renderer's output changes: cached scenes are re-rendered
 
 
 def scene_dir(cache, name, seed):

@@ -62,8 +62,9 @@ def render_point(hrirs, emitted, pre, rel, gain=1.0, n_out=None):
     shift = np.floor(delay).astype(int) - ALIGN  # by indexing; the rest (>= ALIGN) as a phase
     amp = gain / np.maximum(r, 0.05)
     seg = 2 * HOP + FILTER_SPAN - 1
-    window = 0.5 - 0.5 * np.cos(2 * np.pi * np.arange(2 * HOP) / (2 * HOP))
-    out = np.zeros((n_blocks + 1, HOP, 2))  # out[1 + n // HOP, n % HOP] is output sample n
+    window = (0.5 - 0.5 * np.cos(2 * np.pi * np.arange(2 * HOP) / (2 * HOP))).astype(np.float32)
+    emitted = np.asarray(emitted, dtype=np.float32)  # single precision: see hrir.HrirSet
+    out = np.zeros((n_blocks + 1, HOP, 2), dtype=np.float32)  # out[1 + n // HOP, n % HOP] is output sample n
     offsets = np.arange(seg)
     for k0 in range(0, n_blocks, CHUNK):
         k = np.arange(k0, min(k0 + CHUNK, n_blocks))
@@ -71,12 +72,12 @@ def render_point(hrirs, emitted, pre, rel, gain=1.0, n_out=None):
         if start.min() < 0 or start.max() + seg > len(emitted):
             raise ValueError("render_point: the emitted signal is too short for these delays")
         x = emitted[start[:, None] + offsets]
-        spec = hrirs.spectra(az[k], el[k], delay[k] - shift[k]) * amp[k, None, None]
+        spec = hrirs.spectra(az[k], el[k], delay[k] - shift[k]) * amp[k, None, None].astype(np.float32)
         y = np.fft.irfft(np.fft.rfft(x, NFFT)[:, None, :] * spec, NFFT)[..., FILTER_SPAN - 1:FILTER_SPAN - 1 + 2 * HOP]
         y = np.transpose(y * window, (0, 2, 1))  # [blocks, 2 HOP, ears]
         out[k[0]:k[-1] + 1] += y[:, :HOP]  # block k covers hops k and k + 1 of out
         out[k[0] + 1:k[-1] + 2] += y[:, HOP:]
-    return out.reshape(-1, 2)[HOP:HOP + n_out]
+    return out.reshape(-1, 2)[HOP:HOP + n_out].astype(float)
 
 
 def block_times(n_out, fs):

@@ -83,7 +83,7 @@ def section(data):
              "delay and 1/r; the head still for 1 s, turning +-45 deg until 4 s, sliding 1 m along its turned "
              "interaural axis away from the source until 10 s, still until 14 s; one static source 1-3 m away at a "
              "random azimuth; 44.1 kHz). Conditions and their parameters: bench/scenes/conditions.py; rooms: 3-D "
-             "pyroomacoustics shoeboxes, the direct path and the image sources up to order 2 each through the HRIR "
+             "pyroomacoustics shoeboxes, the direct path and the 6 first-order images (floor, ceiling, walls) each through the HRIR "
              "of its arrival direction in the moving head frame, the rest of pyroomacoustics' hybrid (image "
              "sources + ray tracing) response as a diffuse binaural tail. SNR: target power at the ears over the "
              "white sensor noise, broadband. binloc_replay with its defaults (KEMAR model) unless the condition "

@@ -2,8 +2,8 @@
 
 Method (the convolve-each-image-source option of issue #18, not pyroomacoustics' SOFA
 directivity, because the head moves): pyroomacoustics' image-source model gives the positions and
-wall damping of the source's images up to EARLY_ORDER (25 in 3-D: the direct path, the floor,
-the ceiling and the walls, and their second-order combinations); each is rendered as a point
+wall damping of the source's images up to EARLY_ORDER (7 in 3-D: the direct path, the floor,
+the ceiling and the four walls); each is rendered as a point
 source by render.render_point, with the HRIR of its arrival direction in the moving head's frame
 at any elevation, its own delay and 1/r spreading. Everything later comes from pyroomacoustics'
 hybrid simulation (image sources plus ray tracing) for an omnidirectional receiver at the head's
@@ -17,17 +17,11 @@ pyroomacoustics.inverse_sabine for the target RT60, frequency independent, no ai
 import numpy as np
 import pyroomacoustics as pra
 
-EARLY_ORDER = 2
+from directions import fibonacci_sphere
+
+EARLY_ORDER = 1
 DIFFUSE_DIRECTIONS = 48
 ENVELOPE_S = 0.005  # smoothing of the tail's energy envelope
-
-
-def fibonacci_sphere(n):
-    """(azimuth deg, elevation deg) of n nearly uniform directions."""
-    k = np.arange(n) + 0.5
-    z = 1 - 2 * k / n
-    az = np.degrees(np.mod(np.pi * (1 + 5 ** 0.5) * k, 2 * np.pi))
-    return az, np.degrees(np.arcsin(z))
 
 
 class Room:

@@ -26,7 +26,7 @@ import render  # noqa: E402
 import signals  # noqa: E402
 from hrir import HrirSet  # noqa: E402
 from motion import Trajectory  # noqa: E402
-from room import Room, fibonacci_sphere  # noqa: E402
+from directions import fibonacci_sphere  # noqa: E402
 
 FS = 44100.0
 EAR_HEIGHT = 1.2  # m above the floor, in rooms (anechoic scenes have no floor: ears at z = 0)
@@ -112,6 +112,7 @@ def render_scene(name, seed, out, cache=DEFAULT_CACHE):
         sig = signals.gate(sig, FS, p["talk_until_s"] + pre / FS)
         truth["talk_until_s"] = p["talk_until_s"]
     if dims:
+        from room import Room  # pyroomacoustics (bench/.venv) only for rooms: anechoic scenes need numpy, scipy, h5py
         room = Room(dims, p["rt60_s"], source, [*traj.pose(0.0)[:2], ear], FS)
         target = np.zeros((n, 2))
         for img, g in zip(room.images, room.damping):

@@ -30,6 +30,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_replay PRIVATE BINLOC_REPLAY_EXE="$<TARGET_FILE:binloc_replay_cli>"
     BINLOC_REPLAY_READS_BAGS=$<BOOL:${BINLOC_ROS}>)
   add_dependencies(test_replay binloc_replay_cli)
+  # bench/scenes (issue #18): the scene renderer is exact at measured directions, and binloc_replay
+  # localises the paper condition it renders.
+  catkin_add_nosetests(${PROJECT_SOURCE_DIR}/../../../bench/scenes/test_scenes.py DEPENDENCIES binloc_replay_cli)
 endif()
 
 find_package(benchmark QUIET)
