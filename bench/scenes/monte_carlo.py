@@ -37,7 +37,7 @@ def scene_dir(cache, name, seed):
     return os.path.join(cache, "rendered", "v" + RENDER_VERSION, name, "seed%03d" % seed)
 
 
-def run_one(name, seed, replay, cache, work, params):
+def run_one(name, seed, replay, cache, work, params, reuse):
     import scene  # imported in the worker: each process keeps its own HRIR sets
     sd = scene_dir(cache, name, seed)
     truth_path = os.path.join(sd, "truth.json")
@@ -60,11 +60,18 @@ def run_one(name, seed, replay, cache, work, params):
         cmd += ["--hrtf", truth["replay_hrtf"]]
     if params:
         cmd += ["--params", params]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise RuntimeError("%s failed: %s" % (" ".join(cmd), proc.stderr.strip()))
+    log = est[:-4] + ".log"
+    if reuse and os.path.exists(est) and os.path.getmtime(est) > max(os.path.getmtime(replay), os.path.getmtime(truth_path)):
+        stderr = open(log).read() if os.path.exists(log) else ""
+    else:
+        proc = subprocess.run(cmd, capture_output=True, text=True)
+        if proc.returncode != 0:
+            raise RuntimeError("%s failed: %s" % (" ".join(cmd), proc.stderr.strip()))
+        stderr = proc.stderr
+        with open(log, "w") as fh:
+            fh.write(stderr)
     result = score.score(truth, score.read_est(est))
-    result["replay_summary"] = proc.stderr.strip().splitlines()[-1] if proc.stderr.strip() else ""
+    result["replay_summary"] = stderr.strip().splitlines()[-1] if stderr.strip() else ""
     result["render_s"], result["total_s"] = t_render, time.time() - t0
     return result
 
@@ -132,6 +139,8 @@ def main(argv=None):
     ap.add_argument("--params", default=None, help="a parameter file for binloc_replay --params")
     ap.add_argument("--cache", default=None, help="rendered scenes, voices, heads (default bench/.scenes_cache)")
     ap.add_argument("--work", default="/tmp/binloc_scenes", help="binloc_replay outputs")
+    ap.add_argument("--reuse", action="store_true", help="score the EST.csv files already in --work that are newer "
+                    "than the binary and the scene, without running binloc_replay again (same --params assumed)")
     ap.add_argument("--json", default=None, help="every run and the statistics")
     ap.add_argument("--md", default=None, help="the markdown table")
     a = ap.parse_args(argv)
@@ -146,7 +155,7 @@ def main(argv=None):
     jobs = [(n, s) for s in range(a.first_seed, a.first_seed + a.seeds) for n in names]
     runs, t0 = [], time.time()
     with concurrent.futures.ProcessPoolExecutor(max_workers=a.jobs, initializer=os.nice, initargs=(a.nice,)) as pool:
-        futures = {pool.submit(run_one, n, s, replay, cache, a.work, a.params): (n, s) for n, s in jobs}
+        futures = {pool.submit(run_one, n, s, replay, cache, a.work, a.params, a.reuse): (n, s) for n, s in jobs}
         for fut in concurrent.futures.as_completed(futures):
             n, s = futures[fut]
             r = fut.result()
