@@ -131,7 +131,7 @@ def render_scene(name, seed, out, cache=DEFAULT_CACHE):
     if p["interferer_db"] is not None:
         rng = np.random.default_rng([seed, 41])
         h = rng.uniform(1.0, 3.0)
-        az0 = traj.pose(0.0)[2] + np.arctan2(source[1] - traj.y0, source[0] - traj.x0)
+        az0 = np.arctan2(source[1] - traj.y0, source[0] - traj.x0)  # the target's bearing in the world
         az = az0 + rng.choice([-1.0, 1.0]) * rng.uniform(np.radians(60), np.pi)
         ipos = np.array([traj.x0 + h * np.cos(az), traj.y0 + h * np.sin(az), ear])
         isig = signals.band_noise(render.emitted_length(n, pre), FS, rng)
