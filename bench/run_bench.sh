@@ -82,7 +82,8 @@ run "$py" "$here/system.py" --render-cli "$tools/binloc_render_frames" --core "$
 
 step "7/8 broad conditions (issue #18)"
 run "$py" "$here/scenes/monte_carlo.py" --replay "$BINLOC_DEVEL/bin/binloc_replay" --seeds "${BINLOC_BENCH_SCENE_SEEDS:-20}" \
-  --jobs "${BINLOC_JOBS:-2}" --nice 0 --work "$work/scenes" --json "$work/scenes.json" --md "$work/scenes.md" >/dev/null
+  --jobs "${BINLOC_JOBS:-2}" --nice 0 --work "$work/scenes" --json "$work/scenes.json" --md "$work/scenes.md" \
+  --label "the build of $(git -C "$BINLOC_ROOT" rev-parse --short HEAD 2>/dev/null || echo 'this tree')" >/dev/null
 
 step "8/8 report"
 uptime > "$work/load_after.txt"

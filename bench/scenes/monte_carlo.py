@@ -141,6 +141,7 @@ def main(argv=None):
     ap.add_argument("--work", default="/tmp/binloc_scenes", help="binloc_replay outputs")
     ap.add_argument("--reuse", action="store_true", help="score the EST.csv files already in --work that are newer "
                     "than the binary and the scene, without running binloc_replay again (same --params assumed)")
+    ap.add_argument("--label", default="", help="what the binary is (e.g. the commit it was built from), for the report")
     ap.add_argument("--json", default=None, help="every run and the statistics")
     ap.add_argument("--md", default=None, help="the markdown table")
     a = ap.parse_args(argv)
@@ -176,7 +177,7 @@ def main(argv=None):
             fh.write(md)
     if a.json:
         with open(a.json, "w") as fh:
-            json.dump({"command": command, "replay": replay, "seeds": a.seeds, "first_seed": a.first_seed,
+            json.dump({"command": command, "replay": replay, "label": a.label, "seeds": a.seeds, "first_seed": a.first_seed,
                        "render_version": RENDER_VERSION, "certainty_nats": score.CERTAINTY_NATS,
                        "conditions": {n: conditions.condition(n) for n in names}, "stats": stats, "runs": runs},
                       fh, indent=1)

@@ -96,7 +96,8 @@ def section(data):
              "more than 20 deg off or on the wrong side of the interaural axis (sources more than 10 deg off the "
              "axis); NEES: mean over the last half of a converged run (initialised throughout it, final error < "
              "20 deg), consistent about 2. Medians and 90th percentiles over the seeds." % data["certainty_nats"], "",
-             "Command: `%s` (scenes cached in bench/.scenes_cache and reused)" % data["command"], "",
+             "Command: `%s` (scenes cached in bench/.scenes_cache and reused)%s" % (
+                 data["command"], "; binloc_replay: " + data["label"] if data.get("label") else ""), "",
              monte_carlo.table(stats).rstrip("\n"), ""]
     inside, total = nees_in_band(data)
     g = goals(stats) + [("NEES within its 95 %% band [%.3f, %.2f] over the last half of every converged run" % NEES_BAND,
