@@ -25,6 +25,10 @@
   <depend>boost</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>
+  <!-- bench/scenes/test_scenes.py: the scene renderer (numpy, scipy, h5py reads the SOFA file) -->
+  <test_depend>python3-numpy</test_depend>
+  <test_depend>python3-scipy</test_depend>
+  <test_depend>python3-h5py</test_depend>
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
