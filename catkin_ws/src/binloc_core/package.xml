@@ -48,9 +48,7 @@
   <test_depend>actionlib_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>gtest</test_depend>
-  <!-- test_hrtf_set edits copies of the KEMAR SOFA file with h5py; bench/scenes/test_scenes.py
-       renders scenes with numpy, scipy and h5py -->
-  <test_depend>python3-scipy</test_depend>
+  <!-- test_hrtf_set edits copies of the KEMAR SOFA file with h5py -->
   <test_depend>python3-h5py</test_depend>
   <!-- bench/component_latency.sh (make bench) loads the other core and waits for the master -->
   <test_depend>stress-ng</test_depend>
