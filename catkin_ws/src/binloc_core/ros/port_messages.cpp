@@ -161,6 +161,8 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
   msg.filter_dropped_hypotheses = f.dropped_hypotheses;
   msg.filter_skipped_updates = f.skipped_updates;
   msg.filter_resets = f.resets;
+  msg.filter_outlier_windows = f.outlier_windows;
+  msg.filter_reinitialisations = f.reinitialisations;
   msg.head_pose_known = port.head_pose_known;
   msg.neck_fault = port.neck_fault;
   msg.sched_fifo = port.fifo;

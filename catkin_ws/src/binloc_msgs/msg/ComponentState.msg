@@ -27,6 +27,8 @@ uint64 filter_failed_downdates     # hypothesis updates whose covariance downdat
 uint64 filter_dropped_hypotheses   # hypotheses that became non-finite or singular: removed
 uint64 filter_skipped_updates      # updates that changed nothing (no usable component or pair)
 uint64 filter_resets               # the faults emptied the mixture: the filter started over
+uint64 filter_outlier_windows      # active windows no hypothesis explains: not assimilated
+uint64 filter_reinitialisations    # restarts on consistent outlier windows (a source elsewhere)
 bool head_pose_known           # odom -> head was known at the last window's time
 bool neck_fault
 bool sched_fifo                # the task thread runs under SCHED_FIFO

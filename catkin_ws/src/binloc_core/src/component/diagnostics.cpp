@@ -109,6 +109,8 @@ Status BadNumberReport::report(const StatePort& s) {
   status.add("filter: dropped hypotheses", s.filter.dropped_hypotheses);
   status.add("filter: skipped updates", s.filter.skipped_updates);
   status.add("filter: resets", s.filter.resets);
+  status.add("filter: outlier windows", s.filter.outlier_windows);
+  status.add("filter: re-initialisations", s.filter.reinitialisations);
   return status;
 }
 

@@ -1,6 +1,7 @@
 # filter: stage 2, the Gaussian-mixture square-root UKF over the head-to-source position.
 # The filter depends on common only (its parameter table too; binloc_io reads it from YAML).
-add_library(binloc_filter filter_params.cpp likelihood_mixture.cpp sqrt_ukf.cpp gm_sr_ukf.cpp)
+add_library(binloc_filter filter_params.cpp likelihood_mixture.cpp sqrt_ukf.cpp gm_sr_ukf.cpp reinit_evidence.cpp
+  innovation_consistency.cpp)
 target_link_libraries(binloc_filter PUBLIC binloc_common Eigen3::Eigen)
 
 if(CATKIN_ENABLE_TESTING)
@@ -10,7 +11,9 @@ if(CATKIN_ENABLE_TESTING)
     ${PROJECT_SOURCE_DIR}/test/filter/test_gm_sr_ukf.cpp
     ${PROJECT_SOURCE_DIR}/test/filter/test_filter_params_yaml.cpp
     ${PROJECT_SOURCE_DIR}/test/filter/test_synthetic_scenes.cpp
-    ${PROJECT_SOURCE_DIR}/test/filter/test_bad_numbers.cpp)
+    ${PROJECT_SOURCE_DIR}/test/filter/test_bad_numbers.cpp
+    ${PROJECT_SOURCE_DIR}/test/filter/test_reinit_evidence.cpp
+    ${PROJECT_SOURCE_DIR}/test/filter/test_model_mismatch.cpp)
   target_link_libraries(test_filter binloc_filter binloc_io gtest_main)
   # Its own binary: it replaces the global operator new to count allocations.
   catkin_add_gtest(test_filter_no_alloc ${PROJECT_SOURCE_DIR}/test/filter/test_no_alloc.cpp)

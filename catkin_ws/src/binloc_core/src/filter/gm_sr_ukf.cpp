@@ -19,7 +19,11 @@ double logNormal(double innovation, double variance) {
 }  // namespace
 
 GmSrUkf::GmSrUkf(const FilterParams& params, MeasurementFunction measurement)
-    : params_(params), measurement_(measurement) {
+    : params_(params),
+      measurement_(measurement),
+      reinit_evidence_(params.reinit_after_outliers, params.reinit_window, params.reinit_tolerance,
+                       std::sqrt(params.range_min * params.range_max)),
+      consistency_(params.innovation_memory, params.max_inflation) {
   const std::string error = params.validate();
   if (!error.empty()) throw std::invalid_argument("filter parameters: " + error);
   weights_ = UnscentedWeights::make(params.ukf_alpha, params.ukf_beta, params.ukf_kappa);
@@ -31,12 +35,14 @@ GmSrUkf::GmSrUkf(const FilterParams& params, MeasurementFunction measurement)
   tracks_.reserve(hypotheses);
   mixture_.reserve(hypotheses);
   candidates_.reserve(hypotheses * components);
+  pair_stats_.reserve(hypotheses * components);
 }
 
 void GmSrUkf::reset() {
   tracks_.clear();
   mixture_.clear();
-  consecutive_outliers_ = 0;
+  reinit_evidence_.clear();
+  consistency_.clear();
   last_log_evidence_ = 0.0;
 }
 
@@ -67,6 +73,7 @@ void GmSrUkf::predict(const Pose2& head_motion, double dt) {
     ++health_.rejected_motions;  // the motion is unknown: the mixture stays where it was
     return;
   }
+  reinit_evidence_.predict(head_motion, dt);
   const Eigen::Matrix2d rot = head_motion.rotation().transpose();  // R(-dphi)
   const double travelled = std::hypot(head_motion.x, head_motion.y);
   const double sigma_t =
@@ -112,7 +119,28 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
     selfInitialise(likelihood);
     return;
   }
+  // The covariances grow by what the last windows' innovations showed they lack (a model
+  // mismatch; 1 when the filter is consistent).
+  // Only the measured direction grows, the tangent of each hypothesis: the innovations say
+  // nothing about the range, which would otherwise grow without bound.
+  const double inflate = consistency_.inflation() - 1.0, walk = consistency_.bearingWalkVariance();
+  if (inflate > 0.0 || walk > 0.0) {
+    for (Track& t : tracks_) {
+      const double range = t.g.mean.norm();
+      if (!(range > 0.0)) continue;
+      const Eigen::Vector2d tangent(-t.g.mean.y() / range, t.g.mean.x() / range);
+      const double tangential_var = (t.g.sqrt_cov.transpose() * tangent).squaredNorm();
+      const double added = inflate * tangential_var + walk * range * range;
+      if (!cholUpdate(t.g.sqrt_cov, std::sqrt(added) * tangent, 1.0))
+        t.log_weight = std::numeric_limits<double>::quiet_NaN();  // overflow: dropped below
+    }
+    if (!keepUsable()) {
+      selfInitialise(likelihood);
+      return;
+    }
+  }
   candidates_.clear();
+  pair_stats_.clear();
   double closest = std::numeric_limits<double>::infinity();  // smallest squared normalised innovation
   for (const Track& prior : tracks_) {
     for (const LikelihoodComponent& c : likelihood) {
@@ -127,17 +155,18 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
       if (!u.ok) ++health_.failed_downdates;  // t.g is still the prior: its weight is still right
       t.log_weight = prior.log_weight + std::log(c.weight) + logNormal(u.innovation, u.innovation_var);
       candidates_.push_back(t);
+      pair_stats_.push_back({u.innovation, u.innovation_var, c.sigma * c.sigma, prior.g.mean.x() > 0.0});
     }
   }
   if (!candidates_.empty() && closest > params_.outlier_gate_sigma * params_.outlier_gate_sigma) {
-    ++outlier_windows_;  // keep the prediction
-    if (++consecutive_outliers_ >= params_.reinit_after_outliers) {
-      ++reinitialisations_;
+    ++health_.outlier_windows;  // keep the prediction
+    if (reinit_evidence_.add(likelihood)) {
+      ++health_.reinitialisations;
       selfInitialise(likelihood);
     }
     return;
   }
-  consecutive_outliers_ = 0;
+  reinit_evidence_.clear();  // the hypotheses explain this window: no source elsewhere
   // tracks_ weights are normalised, so the candidates' total is the predicted likelihood.
   double log_evidence = 0.0;
   if (candidates_.empty() || !normaliseLogWeights(candidates_, &log_evidence)) {
@@ -145,14 +174,38 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
     return;
   }
   last_log_evidence_ = log_evidence;
+  consistency_.beginWindow();
+  for (std::size_t k = 0; k < candidates_.size(); ++k)
+    consistency_.addPair(std::exp(candidates_[k].log_weight), pair_stats_[k].innovation, pair_stats_[k].innovation_var,
+                         pair_stats_[k].measurement_var, pair_stats_[k].front);
+  consistency_.endWindow();
   pruneMergeAndCap();
+  enforceRangeFloor();
   keepUsable();
   publish();
 }
 
+void GmSrUkf::enforceRangeFloor() {
+  // The source is outside the head: no hypothesis may sit nearer than range_floor. Bearing-only
+  // updates would otherwise let a hypothesis slide towards the head centre, where every bearing
+  // is cheap to explain, whenever the measurements disagree with the head's rotation (a
+  // talker above the ears, whose lateral angle never reaches 90 deg); there its covariance
+  // shrinks with its range and the filter ends confidently wrong (0 m, -25 nats). That slide is
+  // a scaling about the head centre (bearings kept, the covariance shrinking with the range), so
+  // the hypothesis is scaled back onto the floor, mean and square-root covariance alike.
+  for (Track& t : tracks_) {
+    const double range = t.g.mean.norm();
+    if (!(range < params_.range_floor && range > 0.0)) continue;
+    const double scale = params_.range_floor / range;
+    t.g.mean *= scale;
+    t.g.sqrt_cov *= scale;
+  }
+}
+
 void GmSrUkf::selfInitialise(const LikelihoodMixture& likelihood) {
   tracks_.clear();
-  consecutive_outliers_ = 0;
+  reinit_evidence_.clear();
+  consistency_.clear();
   const int n = params_.range_count;
   const double ratio = std::pow(params_.range_max / params_.range_min, 1.0 / (n - 1));
   // Gap between neighbours around range r on a log grid: r (ratio - 1/ratio) / 2 on average.

@@ -274,15 +274,15 @@ TEST(GmSrUkf, AnOutlierWindowIsNotAssimilated) {
   for (int i = 0; i < 20; ++i) filter.update(frontBackPair(40.0));
   const Gaussian2 before = filter.momentMatched();
   filter.update(frontBackPair(-70.0));  // 110 deg away from either side
-  EXPECT_EQ(filter.outlierWindows(), 1u);
-  EXPECT_EQ(filter.reinitialisations(), 0u);
+  EXPECT_EQ(filter.health().outlier_windows, 1u);
+  EXPECT_EQ(filter.health().reinitialisations, 0u);
   EXPECT_NEAR((filter.momentMatched().mean - before.mean).norm(), 0.0, 1e-12);
   filter.update(frontBackPair(40.5));  // consistent again: assimilated, the outlier run is over
   EXPECT_GT((filter.momentMatched().mean - before.mean).norm(), 0.0);
   filter.update(frontBackPair(-70.0));
   filter.update(frontBackPair(-70.0));
-  EXPECT_EQ(filter.outlierWindows(), 3u);
-  EXPECT_EQ(filter.reinitialisations(), 0u);  // two in a row only
+  EXPECT_EQ(filter.health().outlier_windows, 3u);
+  EXPECT_EQ(filter.health().reinitialisations, 0u);  // two in a row only
 }
 
 // The source jumps (the soak's re-placement, where the first windows after a reset still held
@@ -294,10 +294,10 @@ TEST(GmSrUkf, ASourceThatJumpsStartsTheFilterOver) {
   GmSrUkf filter(fp);
   for (int i = 0; i < 20; ++i) filter.update(frontBackPair(138.0));
   for (int i = 0; i < fp.reinit_after_outliers; ++i) {
-    EXPECT_EQ(filter.reinitialisations(), 0u) << i;
+    EXPECT_EQ(filter.health().reinitialisations, 0u) << i;
     filter.update(frontBackPair(-19.0));
   }
-  EXPECT_EQ(filter.reinitialisations(), 1u);
+  EXPECT_EQ(filter.health().reinitialisations, 1u);
   const std::vector<double> bearings = heavyBearings(filter, 1e-3);
   ASSERT_EQ(bearings.size(), static_cast<size_t>(2 * fp.range_count));
   int front = 0, back = 0;

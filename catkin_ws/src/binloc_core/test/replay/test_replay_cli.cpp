@@ -139,7 +139,8 @@ TEST(ReplayCli, SkipsBadNumbersAndSaysSo) {
   EXPECT_EQ(r.err,
             "binloc_replay: 60 windows; refused 3 with NaN/Inf samples, 3 silent; filter health: "
             "invalid_likelihood_points 0, rejected_components 0, rejected_motions 0, failed_innovations 0, "
-            "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0\n");
+            "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0; outlier_windows 0, "
+            "reinitialisations 0\n");
   std::ifstream in(out);
   std::string line;
   std::getline(in, line);

@@ -97,7 +97,7 @@ std::string summary(const binloc::OfflinePipeline& pipeline) {
     << ", rejected_components " << h.rejected_components << ", rejected_motions " << h.rejected_motions
     << ", failed_innovations " << h.failed_innovations << ", failed_downdates " << h.failed_downdates
     << ", dropped_hypotheses " << h.dropped_hypotheses << ", skipped_updates " << h.skipped_updates << ", resets "
-    << h.resets;
+    << h.resets << "; outlier_windows " << h.outlier_windows << ", reinitialisations " << h.reinitialisations;
   return s.str();
 }
 

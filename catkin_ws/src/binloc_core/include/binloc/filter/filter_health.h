@@ -33,6 +33,15 @@ struct FilterHealth {
   /// from the next active window).
   std::uint64_t resets = 0;
 
+  // Not faults: what the outlier gate did with windows the hypotheses cannot explain (counted
+  // here so that every window the filter did not assimilate, and every restart, is seen).
+  /// Active windows not assimilated: every peak outside outlier_gate_sigma of every hypothesis.
+  std::uint64_t outlier_windows = 0;
+  /// Restarts from an outlier window on consistent evidence of a source elsewhere
+  /// (ReinitEvidence): the posterior went back to a self-initialised prior.
+  std::uint64_t reinitialisations = 0;
+
+  /// The numerical faults (the outlier gate's counts are not faults).
   std::uint64_t total() const {
     return invalid_likelihood_points + rejected_components + rejected_motions + failed_innovations + failed_downdates +
            dropped_hypotheses + skipped_updates + resets;

@@ -17,6 +17,9 @@ struct FilterParams {
   double range_min = 0.5;  ///< m
   double range_max = 5.0;  ///< m
   int range_count = 10;
+  /// m: no hypothesis nearer than this to the head centre (the source is outside the head and
+  /// the robot), enforced after every update.
+  double range_floor = 0.25;
   /// Radial standard deviation of each initial hypothesis, as a fraction of the local gap
   /// between neighbouring ranges (0.5: neighbours touch at one sigma).
   double initial_radial_sigma_per_spacing = 0.5;
@@ -28,11 +31,21 @@ struct FilterParams {
   // Outliers and a source that jumps. A window whose every peak lies more than
   // outlier_gate_sigma innovation standard deviations from every hypothesis is an outlier: it
   // is not assimilated (a UKF update would drag the hypotheses along their bearing towards a
-  // direction they cannot explain and collapse them there). After reinit_after_outliers
-  // outliers in a row the source has moved (another talker, the source carried away, or a
-  // start from stale audio): the filter starts over from the window, along each of its peaks.
+  // direction they cannot explain and collapse them there). The filter starts over from an
+  // outlier window only on evidence that a source is really there (another talker, the source
+  // carried away, or a start from stale audio): reinit_after_outliers outlier windows within
+  // reinit_window seconds whose strongest peaks agree within reinit_tolerance (ReinitEvidence).
+  // Noise false alarms and a silent source's leftovers are scattered and never make it.
   double outlier_gate_sigma = 6.0;
-  int reinit_after_outliers = 3;
+  int reinit_after_outliers = 5;
+  double reinit_window = 1.5;     ///< s
+  double reinit_tolerance = 0.1;  ///< rad (5.7 deg): stage 1's spread at low SNR, and the nominal-range error
+
+  // Honest covariance under model mismatch (InnovationConsistency): the predicted covariances
+  // grow when the innovations of the last innovation_memory windows are larger than the filter
+  // predicts, by at most max_inflation per window.
+  double innovation_memory = 20.0;  ///< windows (1 s at 20 Hz)
+  double max_inflation = 1.5;
 
   // Scaled unscented transform (alpha, beta, kappa); n + kappa = 3 matches a Gaussian's kurtosis.
   double ukf_alpha = 1.0;

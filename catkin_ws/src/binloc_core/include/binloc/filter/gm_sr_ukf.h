@@ -9,7 +9,8 @@
 //            update and the weight w_i c_j N(mu_j; theta_hat_ij, S_ij + sigma_j^2); then prune,
 //            merge, and keep the heaviest.
 //   The first non-empty update self-initialises the mixture along each peak's bearing; a window
-//   that no hypothesis can explain is gated out, and a run of them starts the filter over.
+//   that no hypothesis can explain is gated out, and consistent evidence of a source elsewhere
+//   (outlier windows that agree on a bearing, ReinitEvidence) starts the filter over.
 // Bad numbers never poison it (issue 11): a likelihood with a non-finite or zero-width
 // component, a non-finite head motion, a pair update whose innovation is undefined or whose
 // covariance downdate fails, and a hypothesis whose numbers became non-finite or singular are
@@ -24,7 +25,9 @@
 #include "binloc/common/pose2.h"
 #include "binloc/filter/filter_health.h"
 #include "binloc/filter/filter_params.h"
+#include "binloc/filter/innovation_consistency.h"
 #include "binloc/filter/likelihood_mixture.h"
+#include "binloc/filter/reinit_evidence.h"
 #include "binloc/filter/sqrt_ukf.h"
 
 namespace binloc {
@@ -58,12 +61,9 @@ class GmSrUkf {
   double entropy() const;
   /// log of the last update's predicted likelihood sum_ij w_i c_j N(...) (0 for a self-initialisation).
   double lastLogEvidence() const { return last_log_evidence_; }
-  /// The numerical faults met since construction, by cause (reset() keeps the counts).
+  /// The numerical faults met, the outlier windows and the re-initialisations since
+  /// construction, by cause (reset() keeps the counts).
   const FilterHealth& health() const { return health_; }
-  /// Windows not assimilated as outliers, and restarts after reinit_after_outliers of them in
-  /// a row (FilterParams::outlier_gate_sigma), since construction (reset() keeps the counts).
-  std::uint64_t outlierWindows() const { return outlier_windows_; }
-  std::uint64_t reinitialisations() const { return reinitialisations_; }
   const FilterParams& params() const { return params_; }
 
  private:
@@ -83,6 +83,7 @@ class GmSrUkf {
   /// all zero (-inf), one +inf, or one NaN. `log_total` receives the log of their sum.
   static bool normaliseLogWeights(std::vector<Track>& tracks, double* log_total = nullptr);
   void pruneMergeAndCap();
+  void enforceRangeFloor();
   void publish();
 
   FilterParams params_;
@@ -93,8 +94,13 @@ class GmSrUkf {
   Mixture mixture_;                // tracks_ with explicit covariances, for the callers
   double last_log_evidence_ = 0.0;
   FilterHealth health_;
-  int consecutive_outliers_ = 0;
-  std::uint64_t outlier_windows_ = 0, reinitialisations_ = 0;
+  ReinitEvidence reinit_evidence_;  // the outlier windows since the last assimilated one
+  InnovationConsistency consistency_;
+  struct PairStats {
+    double innovation, innovation_var, measurement_var;
+    bool front;
+  };
+  std::vector<PairStats> pair_stats_;  // scratch, beside candidates_
 };
 
 }  // namespace binloc
