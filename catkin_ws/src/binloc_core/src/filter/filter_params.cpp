@@ -37,7 +37,9 @@ const ParamTable<FilterParams>& FilterParams::table() {
           .real("innovation_memory", &P::innovation_memory, atLeast(1.0), "windows",
                 "exponential memory of the innovation statistics that inflate the covariance")
           .real("max_inflation", &P::max_inflation, atLeast(1.0), "",
-                "largest covariance inflation per window (1: never inflate)")
+                "largest covariance inflation per window (1: no adaptation to model mismatch)")
+          .real("front_back_reopen_weight", &P::front_back_reopen_weight, open(0.0, 1.0), "",
+                "share of weight a mirror gets back when the lateral angle drifts against the motion")
           .real("ukf_alpha", &P::ukf_alpha, above(0.0), "", "unscented transform spread")
           .real("ukf_beta", &P::ukf_beta, anyFinite(), "", "unscented transform prior knowledge")
           .real("ukf_kappa", &P::ukf_kappa, above(-2.0), "", "unscented transform scaling (n + kappa > 0, n = 2)")

@@ -119,25 +119,9 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
     selfInitialise(likelihood);
     return;
   }
-  // The covariances grow by what the last windows' innovations showed they lack (a model
-  // mismatch; 1 when the filter is consistent).
-  // Only the measured direction grows, the tangent of each hypothesis: the innovations say
-  // nothing about the range, which would otherwise grow without bound.
-  const double inflate = consistency_.inflation() - 1.0, walk = consistency_.bearingWalkVariance();
-  if (inflate > 0.0 || walk > 0.0) {
-    for (Track& t : tracks_) {
-      const double range = t.g.mean.norm();
-      if (!(range > 0.0)) continue;
-      const Eigen::Vector2d tangent(-t.g.mean.y() / range, t.g.mean.x() / range);
-      const double tangential_var = (t.g.sqrt_cov.transpose() * tangent).squaredNorm();
-      const double added = inflate * tangential_var + walk * range * range;
-      if (!cholUpdate(t.g.sqrt_cov, std::sqrt(added) * tangent, 1.0))
-        t.log_weight = std::numeric_limits<double>::quiet_NaN();  // overflow: dropped below
-    }
-    if (!keepUsable()) {
-      selfInitialise(likelihood);
-      return;
-    }
+  if (!adaptToMismatch()) {
+    selfInitialise(likelihood);
+    return;
   }
   candidates_.clear();
   pair_stats_.clear();
@@ -183,6 +167,48 @@ void GmSrUkf::update(const LikelihoodMixture& likelihood) {
   enforceRangeFloor();
   keepUsable();
   publish();
+}
+
+bool GmSrUkf::adaptToMismatch() {
+  // The covariances grow by what the last windows' innovations showed they lack (a model
+  // mismatch; nothing when the filter is consistent). Only the measured direction grows, the
+  // tangent of each hypothesis: the innovations say nothing about the range, which would
+  // otherwise grow without bound.
+  const double inflate = consistency_.inflation() - 1.0, walk = consistency_.bearingWalkVariance();
+  if (!(inflate > 0.0 || walk > 0.0)) return true;
+  for (Track& t : tracks_) {
+    const double range = t.g.mean.norm();
+    if (!(range > 0.0)) continue;
+    const Eigen::Vector2d tangent(-t.g.mean.y() / range, t.g.mean.x() / range);
+    const double tangential_var = (t.g.sqrt_cov.transpose() * tangent).squaredNorm();
+    const double added = inflate * tangential_var + walk * range * range;
+    if (!cholUpdate(t.g.sqrt_cov, std::sqrt(added) * tangent, 1.0))
+      t.log_weight = std::numeric_limits<double>::quiet_NaN();  // overflow: dropped below
+  }
+  if (walk > 0.0) reopenFrontBack();
+  return keepUsable();
+}
+
+void GmSrUkf::reopenFrontBack() {
+  // A lateral angle that drifts against the head's motion is what a source that crossed the
+  // interaural axis looks like to hypotheses left on the side it left (a talker above the ears,
+  // whose lateral angle turns back before 90 deg, is followed along the mirror branch, which
+  // moves against the rotation). Their mirrors get a share again and the next windows decide.
+  double front = 0.0;
+  for (const Track& t : tracks_) front += t.g.mean.x() > 0.0 ? std::exp(t.log_weight) : 0.0;
+  if (front > 0.01 && front < 0.99) return;  // both sides are still held
+  const std::size_t n = tracks_.size();
+  const double log_share = std::log(params_.front_back_reopen_weight);
+  for (std::size_t i = 0; i < n && tracks_.size() < tracks_.capacity(); ++i) {
+    Track mirror = tracks_[i];
+    mirror.g.mean.x() = -mirror.g.mean.x();
+    Eigen::Matrix2d flipped = mirror.g.sqrt_cov;
+    flipped.row(0) = -flipped.row(0);  // diag(-1, 1) L: the mirrored covariance's factor
+    mirror.g.sqrt_cov = triangularise(flipped);
+    mirror.log_weight += log_share;
+    tracks_.push_back(mirror);
+  }
+  normaliseLogWeights(tracks_);
 }
 
 void GmSrUkf::enforceRangeFloor() {

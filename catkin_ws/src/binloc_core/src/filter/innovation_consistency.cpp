@@ -40,7 +40,8 @@ void InnovationConsistency::endWindow() {
   // talker above the ears turns by less than the head). Its size per window, in rad, is the
   // bearing random walk that lets the hypotheses follow it along their tangent.
   const double mean_sd = std::sqrt(rate_ / (2.0 - rate_));
-  bearing_walk_var_ = std::abs(avg_u_) > 3.0 * mean_sd ? avg_u_ * avg_u_ * s : 0.0;
+  const bool adapt = max_inflation_ > 1.0;  // 1: the filter's models are trusted as they are
+  bearing_walk_var_ = adapt && std::abs(avg_u_) > 3.0 * mean_sd ? avg_u_ * avg_u_ * s : 0.0;
   // Only a significant excess inflates: the average of consistent innovations scatters about
   // S = P_zz + R by about sqrt(2 rate / (2 - rate)) of it (a chi-square of the average's
   // effective sample count), and inflating on that scatter would make the covariance grow

@@ -100,3 +100,50 @@ TEST(ModelMismatch, InnovationStatisticsInflateOnlyWhatTheyShow) {
   }
   EXPECT_NEAR(drift.bearingWalkVariance(), s, 0.25 * s);
 }
+
+namespace {
+
+// Weight in front of the interaural axis.
+double frontWeight(const GmSrUkf& filter) {
+  double w = 0.0;
+  for (const Hypothesis& h : filter.hypotheses()) w += h.gaussian.mean.x() > 0.0 ? h.weight : 0.0;
+  return w;
+}
+
+// Front/back resolved on the wrong side, as after a talker above the ears crossed the interaural
+// axis: every hypothesis behind (100 deg), the source in front (80 deg) and the head turning at
+// 15 deg/s. The measurements' mirror branch, which the hypotheses follow, moves against the
+// rotation. Returns the filter after 4 s.
+GmSrUkf wrongSideUnderRotation(const FilterParams& fp) {
+  GmSrUkf filter(fp);
+  Mixture behind;
+  const Eigen::Vector2d dir(std::cos(deg2rad(100.0)), std::sin(deg2rad(100.0)));
+  const Eigen::Vector2d tangent(-dir.y(), dir.x());
+  for (double r : {1.0, 1.5, 2.0, 3.0}) {
+    Hypothesis h;
+    h.weight = 0.25;
+    h.gaussian.mean = r * dir;
+    h.gaussian.cov = 0.09 * dir * dir.transpose() + std::pow(r * deg2rad(2.0), 2) * tangent * tangent.transpose();
+    behind.push_back(h);
+  }
+  filter.initialise(behind);
+  const double turn = deg2rad(0.75);
+  for (int k = 1; k <= 80; ++k) {
+    filter.predict(Pose2{0.0, 0.0, turn}, 0.05);
+    filter.update(frontBackPair(deg2rad(80.0) - k * turn, 2.0));
+  }
+  return filter;
+}
+
+}  // namespace
+
+TEST(ModelMismatch, ALateralDriftAgainstTheMotionReopensFrontBack) {
+  FilterParams fp;
+  const GmSrUkf reopened = wrongSideUnderRotation(fp);
+  EXPECT_GT(frontWeight(reopened), 0.99);
+  const Eigen::Vector2d m = reopened.momentMatched().mean;
+  EXPECT_NEAR(rad2deg(std::atan2(m.y(), m.x())), 80.0 - 60.0, 3.0);
+
+  fp.max_inflation = 1.0;  // no adaptation: the filter stays behind, following the mirror branch
+  EXPECT_LT(frontWeight(wrongSideUnderRotation(fp)), 0.01);
+}

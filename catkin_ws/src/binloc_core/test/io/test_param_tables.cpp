@@ -147,6 +147,7 @@ TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
                                                                      "reinit_tolerance",
                                                                      "innovation_memory",
                                                                      "max_inflation",
+                                                                     "front_back_reopen_weight",
                                                                      "ukf_alpha",
                                                                      "ukf_beta",
                                                                      "ukf_kappa",

@@ -46,6 +46,9 @@ struct FilterParams {
   // predicts, by at most max_inflation per window.
   double innovation_memory = 20.0;  ///< windows (1 s at 20 Hz)
   double max_inflation = 1.5;
+  /// When the lateral angle drifts against the motion while front/back is resolved, each
+  /// hypothesis's front/back mirror comes back with this share of its weight.
+  double front_back_reopen_weight = 0.1;
 
   // Scaled unscented transform (alpha, beta, kappa); n + kappa = 3 matches a Gaussian's kurtosis.
   double ukf_alpha = 1.0;

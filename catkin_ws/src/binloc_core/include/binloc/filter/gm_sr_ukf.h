@@ -84,6 +84,9 @@ class GmSrUkf {
   static bool normaliseLogWeights(std::vector<Track>& tracks, double* log_total = nullptr);
   void pruneMergeAndCap();
   void enforceRangeFloor();
+  /// Applies InnovationConsistency's inflation and bearing walk; false when nothing usable is left.
+  bool adaptToMismatch();
+  void reopenFrontBack();
   void publish();
 
   FilterParams params_;
