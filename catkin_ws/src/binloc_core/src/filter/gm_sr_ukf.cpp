@@ -185,7 +185,7 @@ bool GmSrUkf::adaptToMismatch() {
     if (!cholUpdate(t.g.sqrt_cov, std::sqrt(added) * tangent, 1.0))
       t.log_weight = std::numeric_limits<double>::quiet_NaN();  // overflow: dropped below
   }
-  if (walk > 0.0) reopenFrontBack();
+  if (consistency_.drifting()) reopenFrontBack();
   return keepUsable();
 }
 

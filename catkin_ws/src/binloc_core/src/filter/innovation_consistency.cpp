@@ -12,6 +12,7 @@ void InnovationConsistency::clear() {
   started_ = false;
   inflation_ = 1.0;
   bearing_walk_var_ = 0.0;
+  drift_windows_ = 0;
   beginWindow();
 }
 
@@ -42,6 +43,7 @@ void InnovationConsistency::endWindow() {
   const double mean_sd = std::sqrt(rate_ / (2.0 - rate_));
   const bool adapt = max_inflation_ > 1.0;  // 1: the filter's models are trusted as they are
   bearing_walk_var_ = adapt && std::abs(avg_u_) > 3.0 * mean_sd ? avg_u_ * avg_u_ * s : 0.0;
+  drift_windows_ = bearing_walk_var_ > 0.0 ? drift_windows_ + 1 : 0;
   // Only a significant excess inflates: the average of consistent innovations scatters about
   // S = P_zz + R by about sqrt(2 rate / (2 - rate)) of it (a chi-square of the average's
   // effective sample count), and inflating on that scatter would make the covariance grow

@@ -34,6 +34,9 @@ class InnovationConsistency {
   /// Variance, rad^2, of the bearing random walk the next window's hypotheses need (0 unless
   /// the innovations drift).
   double bearingWalkVariance() const { return bearing_walk_var_; }
+  /// The drift has lasted half the memory: not one of the average's chance excursions, which
+  /// last a few windows.
+  bool drifting() const { return drift_windows_ >= 0.5 / rate_; }
 
  private:
   double rate_, max_inflation_;
@@ -42,6 +45,7 @@ class InnovationConsistency {
   double avg_nu2_ = 0.0, avg_u_ = 0.0;
   bool started_ = false;
   double inflation_ = 1.0, bearing_walk_var_ = 0.0;
+  int drift_windows_ = 0;  // consecutive windows with a drift
 };
 
 }  // namespace binloc
