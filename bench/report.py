@@ -425,6 +425,21 @@ class Report:
             return
         self.w(*results_section.section(data))
 
+    # ---- 6. the paper's condition: Monte Carlo of the strategies ------------------------------
+    def paper_monte_carlo(self):
+        self.w("## 6. The paper's condition: Monte Carlo of the strategies", "",
+               "KEMAR, band noise 1 kHz +- 500 Hz at 20 dB, one static source at a random azimuth 1-3 m away, "
+               "20 s, the closed-loop simulator per seed and strategy. Time to certainty: the entropy stays "
+               "under -4 nats from then on. Command: `catkin_ws/src/binloc_core/scripts/binloc_eval.py "
+               "--scenario catkin_ws/src/binloc_core/scenarios/paper.yaml --seeds 50 --jobs 2 "
+               "--figures docs/figures`", "")
+        path = os.path.join(self.work, "paper_mc.md")
+        if not os.path.exists(path) or not open(path).read().strip():
+            self.w("Not measured: binloc_eval.py produced no table (see the make bench output).", "")
+            return
+        self.w(*open(path).read().strip().splitlines(), "",
+               "![mean entropy against time per strategy](../docs/figures/paper_entropy.png)", "")
+
     # ---- appendix -----------------------------------------------------------------------------
     def appendix(self):
         self.w("## Appendix: every benchmark program's figures", "")
@@ -475,6 +490,7 @@ class Report:
         self.whole_system()
         self.scaling()
         self.broad_conditions()
+        self.paper_monte_carlo()
         self.appendix()
         top = self.header() + ["## Summary: the issue's goals", "", "| goal | measured | verdict | from |", "|---|---|---|---|"]
         top += [f"| {a} | {b} | {c} | `{d}` |" if d else f"| {a} | {b} | {c} | |" for a, b, c, d in self.summary]
