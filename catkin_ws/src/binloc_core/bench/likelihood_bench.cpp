@@ -3,6 +3,9 @@
 // BM_ProcessWindow: time of AzimuthEstimator::process for one 50 ms window, 2 channels at
 // 44.1 kHz, 1-degree grid (360 directions), default parameters. Goal: <= 0.2 ms on one core.
 //
+// BM_ProcessWindowElevated: the same with the rings from -20 to +40 deg elevation (the default
+// likelihood range; 792 directions). Goal: <= 0.2 ms.
+//
 // BM_Construct/<rate_hz>: AzimuthEstimator construction with default parameters (the HRTF loaded
 // once outside the loop): FFTW plan, band HRTF weights, the fixed-direction law and the
 // detector's null-law calibration (4000 simulated noise windows). It is the start-up cost of
@@ -54,6 +57,21 @@ void BM_ProcessWindow(benchmark::State& state) {
   state.counters["window_ms"] = 1e3 * est.windowFrames() / fs;
 }
 BENCHMARK(BM_ProcessWindow)->Unit(benchmark::kMicrosecond);
+
+// The same with the default elevation range's rings (-20 to +40 deg every 10 deg, the
+// likelihood marginalised over them): what the component and binloc_replay run.
+void BM_ProcessWindowElevated(benchmark::State& state) {
+  static const HrtfSet elevated = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
+  const double fs = elevated.sampleRate();
+  AzimuthEstimator est(elevated, fs);
+  BinauralRenderer ren(elevated, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 1));
+  std::vector<float> x(2 * est.windowFrames());
+  const Eigen::Vector2d p(1.0, 0.5);
+  ren.render(p, p, x.data(), est.windowFrames());
+  for (auto _ : state) benchmark::DoNotOptimize(est.process(x.data(), est.windowFrames()).best_azimuth);
+  state.counters["directions"] = static_cast<double>(360 + 72 * elevated.elevated().size());
+}
+BENCHMARK(BM_ProcessWindowElevated)->Unit(benchmark::kMicrosecond);
 
 void BM_Construct(benchmark::State& state) {
   const double fs = static_cast<double>(state.range(0));

@@ -12,7 +12,8 @@ namespace component {
 
 MathsPipeline::MathsPipeline(const MathsConfig& config)
     : config_(config),
-      hrtf_(HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate)),
+      hrtf_(
+          HrtfSet::load(config.hrtf_path, config.grid_step_deg, config.sample_rate, config.likelihood.elevationsDeg())),
       chain_(hrtf_, config.likelihood, config.filter),
       filter_(chain_.filter()),
       controller_(config.control,

@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(MYSOFA REQUIRED IMPORTED_TARGET libmysofa)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 
-add_library(binloc_hrtf hrtf_set.cpp broadband_delay.cpp real_dft.cpp)
+add_library(binloc_hrtf hrtf_set.cpp sofa_rings.cpp broadband_delay.cpp real_dft.cpp)
 target_link_libraries(binloc_hrtf PUBLIC binloc_common PRIVATE PkgConfig::MYSOFA PkgConfig::FFTW3)
 
 if(CATKIN_ENABLE_TESTING)

@@ -2,12 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <memory>
 #include <numeric>
 #include <stdexcept>
-
-#include <mysofa.h>
 
 #include "binloc/rt/angles.h"
 #include "binloc/hrtf/broadband_delay.h"
@@ -19,33 +15,6 @@ namespace {
 std::runtime_error sofaError(const std::string& path, const std::string& problem) {
   return std::runtime_error(path + ": " + problem);
 }
-
-std::string mysofaErrorText(int err) {
-  switch (err) {
-    case MYSOFA_INVALID_FORMAT:
-      return "not a SOFA (HDF5) file";
-    case MYSOFA_UNSUPPORTED_FORMAT:
-      return "unsupported SOFA format";
-    case MYSOFA_READ_ERROR:
-      return "read error";
-    case MYSOFA_INVALID_ATTRIBUTES:
-      return "invalid SOFA attributes (wrong convention?)";
-    case MYSOFA_INVALID_DIMENSIONS:
-      return "invalid SOFA dimensions";
-    case MYSOFA_INVALID_RECEIVER_POSITIONS:
-      return "invalid receiver positions";
-    case MYSOFA_ONLY_EMITTER_WITH_ECI_SUPPORTED:
-      return "unsupported emitter layout";
-    case MYSOFA_ONLY_SOURCES_WITH_MC_SUPPORTED:
-      return "unsupported source layout";
-    default:
-      return "libmysofa error " + std::to_string(err);
-  }
-}
-
-struct SofaDeleter {
-  void operator()(MYSOFA_HRTF* h) const { mysofa_free(h); }
-};
 
 // e^{-j 2 pi k d / n} for k = 0, 1, ...: the spectrum of a delay of d samples on an n-point DFT,
 // by recurrence (one complex product per bin instead of a sincos; HRTF processing evaluates
@@ -75,75 +44,22 @@ void applyDelay(std::vector<std::complex<double>>& spectrum, double delay_sample
   }
 }
 
-// Elevation of a measurement treated as 0 (the file's ring is at exactly 0 deg).
-constexpr double kRingElevationToleranceDeg = 0.5;
-
 }  // namespace
 
-HrirRing readSofaRing(const std::string& path, double sample_rate) {
-  if (!std::ifstream(path)) throw sofaError(path, "cannot open SOFA file (missing or unreadable)");
-  int err = 0;
-  std::unique_ptr<MYSOFA_HRTF, SofaDeleter> sofa(mysofa_load(path.c_str(), &err));
-  if (!sofa || err != MYSOFA_OK) throw sofaError(path, "cannot read SOFA file: " + mysofaErrorText(err));
-
-  const char* convention = mysofa_getAttribute(sofa->attributes, const_cast<char*>("SOFAConventions"));
-  if (!convention || std::string(convention) != "SimpleFreeFieldHRIR")
-    throw sofaError(path, std::string("wrong SOFA convention '") + (convention ? convention : "none") +
-                              "' (need SimpleFreeFieldHRIR)");
-  if (sofa->R != 2) throw sofaError(path, "need 2 receivers (left, right ears), file has " + std::to_string(sofa->R));
-  if (sofa->E != 1) throw sofaError(path, "need 1 emitter, file has " + std::to_string(sofa->E));
-  // Receiver 0 must be the left ear (+y); SOFA receiver positions are cartesian.
-  if (sofa->ReceiverPosition.elements >= 6 && !(sofa->ReceiverPosition.values[1] > sofa->ReceiverPosition.values[4]))
-    throw sofaError(path, "receiver 0 is not the left ear (+y); ear order unsupported");
-  err = mysofa_check(sofa.get());
-  if (err != MYSOFA_OK) throw sofaError(path, "SOFA consistency check failed: " + mysofaErrorText(err));
-  mysofa_tospherical(sofa.get());  // source positions as (azimuth deg, elevation deg, radius)
-
-  struct Measured {
-    double az;
-    size_t index;
-    double range;
-  };
-  std::vector<Measured> ring;
-  for (size_t m = 0; m < sofa->M; ++m) {
-    const float* pos = sofa->SourcePosition.values + 3 * m;
-    if (std::abs(pos[1]) <= kRingElevationToleranceDeg) ring.push_back({wrapAngle(deg2rad(pos[0])), m, pos[2]});
-  }
-  if (ring.size() < 8)
-    throw sofaError(path, "no horizontal ring: " + std::to_string(ring.size()) +
-                              " measurements at elevation 0 (need at least 8 around the head)");
-  std::sort(ring.begin(), ring.end(), [](const Measured& a, const Measured& b) { return a.az < b.az; });
-  if (sample_rate > 0.0 && sample_rate != sofa->DataSamplingRate.values[0]) {
-    // Resample the ring only (libmysofa resamples every measurement it holds: all 710 of the
-    // KEMAR file, ~15 times the work): move the ring's responses to the front and shorten M.
-    const size_t block = 2 * sofa->N;
-    std::vector<float> compact(ring.size() * block);  // the sorted ring may read any slot
-    for (size_t i = 0; i < ring.size(); ++i) {
-      std::copy_n(sofa->DataIR.values + ring[i].index * block, block, compact.data() + i * block);
-      ring[i].index = i;
-    }
-    std::copy(compact.begin(), compact.end(), sofa->DataIR.values);
-    sofa->M = static_cast<unsigned>(ring.size());
-    sofa->DataIR.elements = static_cast<unsigned>(ring.size() * block);
-    err = mysofa_resample(sofa.get(), static_cast<float>(sample_rate));
-    if (err != MYSOFA_OK) throw sofaError(path, "cannot resample HRIRs: " + mysofaErrorText(err));
-  }
-
-  HrirRing out;
-  out.sample_rate = sofa->DataSamplingRate.values[0];
-  out.taps = sofa->N;
-  for (const Measured& r : ring) {
-    out.azimuths.push_back(r.az);
-    out.range += r.range / static_cast<double>(ring.size());
-    const float* h = sofa->DataIR.values + r.index * 2 * out.taps;
-    out.left.emplace_back(h, h + out.taps);
-    out.right.emplace_back(h + out.taps, h + 2 * out.taps);
-  }
-  return out;
-}
-
-HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double sample_rate) {
-  return fromRing(readSofaRing(path, sample_rate), grid_step_deg, path);
+HrtfSet HrtfSet::load(const std::string& path, double grid_step_deg, double sample_rate,
+                      const std::vector<double>& elevations_deg) {
+  std::vector<double> elevations{0.0};
+  for (const double e : elevations_deg)
+    if (std::abs(e) > kRingElevationToleranceDeg) elevations.push_back(e);
+  std::sort(elevations.begin() + 1, elevations.end());
+  const std::vector<HrirRing> rings = readSofaRings(path, sample_rate, elevations);
+  // Without a horizontal ring, readSofaRing throws the error that says so.
+  if (rings.empty() || std::abs(rings.front().elevation) > deg2rad(kRingElevationToleranceDeg))
+    readSofaRing(path, sample_rate, 0.0);
+  HrtfSet set = fromRing(rings.front(), grid_step_deg, path);
+  for (size_t r = 1; r < rings.size(); ++r)
+    set.elevated_.push_back(fromRing(rings[r], elevatedGridStepDeg(grid_step_deg), path));
+  return set;
 }
 
 HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin) {
@@ -160,6 +76,7 @@ HrtfSet HrtfSet::fromRing(const HrirRing& ring, double grid_step_deg, const std:
       throw sofaError(origin, "HRIR " + std::to_string(m) + " is not " + std::to_string(ring.taps) + " taps long");
   HrtfSet set;
   set.sample_rate_ = ring.sample_rate;
+  set.elevation_ = ring.elevation;
   set.taps_ = ring.taps;
   set.measured_range_ = ring.range;
   set.measured_left_ = ring.left;

@@ -3,7 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Boost REQUIRED)  # header-only Boost.Random: the null-law calibration's normals
 
-add_library(binloc_likelihood azimuth_crb.cpp azimuth_estimator.cpp gamma_law.cpp params.cpp stft_noise_law.cpp)
+add_library(binloc_likelihood azimuth_crb.cpp azimuth_estimator.cpp elevation_marginal.cpp gamma_law.cpp params.cpp stft_noise_law.cpp)
 target_link_libraries(binloc_likelihood PUBLIC binloc_hrtf binloc_common Eigen3::Eigen PkgConfig::FFTW3 PRIVATE Boost::headers)
 
 if(CATKIN_ENABLE_TESTING)

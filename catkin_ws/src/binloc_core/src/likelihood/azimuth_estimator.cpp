@@ -11,6 +11,7 @@
 
 #include "binloc/rt/angles.h"
 #include "binloc/hrtf/real_dft.h"
+#include "binloc/likelihood/elevation_marginal.h"
 #include "binloc/likelihood/gamma_law.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -34,7 +35,9 @@ double parabolicPeak(double left, double centre, double right, double offset) {
 }  // namespace
 
 AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, const LikelihoodParams& params)
-    : params_(params), sample_rate_(sample_rate) {
+    : params_(params),
+      sample_rate_(sample_rate),
+      directions_(hrtf, deg2rad(params.elevation_min_deg), deg2rad(params.elevation_max_deg)) {
   const std::string problem = params_.validate();
   if (!problem.empty()) throw std::invalid_argument("AzimuthEstimator: " + problem);
   if (std::abs(sample_rate - hrtf.sampleRate()) > 1e-6)
@@ -45,10 +48,10 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
     throw std::invalid_argument("AzimuthEstimator: frame_length must be at least the HRIR length (" +
                                 std::to_string(hrtf.taps()) + ")");
   window_frames_ = static_cast<size_t>(std::lround(params_.window_s * sample_rate));
-  // Realignment room: the frames keep half the largest ITD of the grid free at both ends.
+  // Realignment room: the frames keep half the largest ITD of the directions free at both ends.
   double max_itd = 0.0;
-  for (size_t g = 0; g < hrtf.size(); ++g) {
-    itd_samples_.push_back(hrtf.itd(g) * sample_rate);
+  for (size_t d = 0; d < directions_.directions(); ++d) {
+    itd_samples_.push_back(directions_.ring(directions_.ringOf(d)).itd(directions_.indexInRing(d)) * sample_rate);
     max_itd = std::max(max_itd, std::abs(itd_samples_.back()));
   }
   max_shift_ = params_.interaural_alignment ? static_cast<int>(std::ceil(max_itd)) : 0;
@@ -76,10 +79,10 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   // ~10 us per window), but planning it costs ~0.18 s, the savings of ~17000 windows (14 min).
   plan_ = withFftwPlanner([&] { return fftw_plan_dft_r2c_1d(static_cast<int>(n), frame_, spectrum_, FFTW_ESTIMATE); });
 
-  const size_t k = bins(), grid = hrtf.size();
-  weights_.resize(static_cast<Eigen::Index>(grid), static_cast<Eigen::Index>(4 * k));
+  const size_t k = bins(), grid = hrtf.size(), directions = directions_.directions();
+  weights_.resize(static_cast<Eigen::Index>(directions), static_cast<Eigen::Index>(4 * k));
   corrected_ = params_.window == StftWindow::kHann;  // the exact w', w'' spectra below need Hann
-  model_.resize(6 * grid * k);
+  model_.resize(6 * directions * k);
   // H_m = sum_l l^m h(l) e^{-j w l} (m = 0, 1, 2) of both ears on the band bins: one complex
   // FFT per m carries both ears, x = h_L + j h_R, H_L(k) = (X(k) + conj X(N-k)) / 2 and
   // H_R(k) = (X(k) - conj X(N-k)) / 2j.
@@ -90,10 +93,12 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   // The HRIRs (taps <= N) are zero-padded. fftw_complex is double[2]: fill the n pairs as 2n
   // doubles (indexing packed[0] past its 2 elements is undefined behaviour, UBSan says so).
   std::fill_n(reinterpret_cast<double*>(packed), 2 * n, 0.0);
-  for (size_t g = 0; g < grid; ++g) {
-    const std::vector<float>&left = hrtf.left(g), &right = hrtf.right(g);
+  for (size_t g = 0; g < directions; ++g) {
+    const HrtfSet& ring = directions_.ring(directions_.ringOf(g));
+    const std::vector<float>&left = ring.left(directions_.indexInRing(g)),
+          &right = ring.right(directions_.indexInRing(g));
     for (size_t m = 0; m < 3; ++m) {
-      for (size_t l = 0; l < hrtf.taps(); ++l) {
+      for (size_t l = 0; l < ring.taps(); ++l) {
         const double weight = m == 0 ? 1.0 : (m == 1 ? static_cast<double>(l) : static_cast<double>(l * l));
         packed[l][0] = weight * left[l];
         packed[l][1] = weight * right[l];
@@ -124,7 +129,7 @@ AzimuthEstimator::AzimuthEstimator(const HrtfSet& hrtf, double sample_rate, cons
   fftw_free(packed);
   fftw_free(packed_bins);
   cross_spectra_.setZero(static_cast<Eigen::Index>(4 * k));
-  residual_.setZero(static_cast<Eigen::Index>(grid));
+  residual_.setZero(static_cast<Eigen::Index>(directions));
   peak_index_.reserve(grid);
   left_bins_.assign(k, 0.0);
   right_bins_.assign(k, 0.0);
@@ -354,8 +359,8 @@ double AzimuthEstimator::correctedResidual(const cd* h, int shift) const {
 // its neighbour on mu's side: every response blended linearly, as the renderer and the HRTF
 // grid's own interpolation blend HRIRs between grid points.
 double AzimuthEstimator::blendedResidual(size_t centre, double mu) {
-  const size_t grid = result_.azimuth.size(), block = 6 * bins();
-  const size_t other = static_cast<size_t>(static_cast<long>(centre + grid) + (mu < 0.0 ? -1 : 1)) % grid;
+  const size_t block = 6 * bins();
+  const size_t other = directions_.neighbour(centre, mu < 0.0 ? -1 : 1);
   const double w = std::abs(mu);
   const cd* a = model_.data() + centre * block;
   const cd* b = model_.data() + other * block;
@@ -371,11 +376,7 @@ double AzimuthEstimator::blendedResidual(size_t centre, double mu) {
 // and blends between grid points, so the likelihood is smooth between grid points but has kinks
 // at them, where a three-point parabola put the peak 0.2 to 0.4 deg off. Returns the azimuth, rad.
 double AzimuthEstimator::refineCorrected(size_t best) {
-  const WindowResult& r = result_;
-  const size_t grid = r.azimuth.size();
-  const auto at = [grid](size_t g, long step) {
-    return static_cast<size_t>(static_cast<long>(g + grid) + step) % grid;
-  };
+  const auto at = [this](size_t g, long step) { return directions_.neighbour(g, step); };
   const auto residual = [this](size_t g) { return correctedResidual(model_.data() + 6 * bins() * g, alignment_); };
   size_t centre = best;
   double left = residual(at(centre, -1)), mid = residual(centre), right = residual(at(centre, 1));
@@ -404,8 +405,7 @@ double AzimuthEstimator::refineCorrected(size_t best) {
       best_offset = side * x;
     }
   }
-  const double step = grid > 1 ? wrapAngle(r.azimuth[1] - r.azimuth[0]) : 0.0;
-  return wrapAngle(r.azimuth[centre] + best_offset * step);
+  return wrapAngle(directions_.azimuth(centre) + best_offset * directions_.step(centre));
 }
 
 // The per-bin model Y = H S holds for frames much longer than the delays involved; its error
@@ -475,14 +475,16 @@ const WindowResult& AzimuthEstimator::process(const float* x, size_t frames) {
   if (!(noise_variance_bin_ > 0.0))
     noise_variance_bin_ = std::max(min_residual, 1e-30 * total) / static_cast<double>(k * stft_frames_);
 
-  // L = -residual / s2, normalised to a max of 0, refined argmax, peaks.
-  const size_t grid = r.log_likelihood.size();
-  for (size_t g = 0; g < grid; ++g)
-    r.log_likelihood[g] = -(residual_[static_cast<Eigen::Index>(g)] - min_residual) / noise_variance_bin_;
+  // L = -residual / s2 marginalised over elevation, normalised to a max of 0, refined argmax
+  // of the best direction (on its ring), peaks.
+  directions_.combine(residual_, noise_variance_bin_, &r.log_likelihood);
   const size_t b = static_cast<size_t>(best);
-  const double step = r.azimuth.size() > 1 ? wrapAngle(r.azimuth[1] - r.azimuth[0]) : 0.0;
-  const double off = parabolicOffset(r.log_likelihood[(b + grid - 1) % grid], 0.0, r.log_likelihood[(b + 1) % grid]);
-  r.best_azimuth = corrected_ ? refineCorrected(b) : wrapAngle(r.azimuth[b] + off * step);
+  const auto ring_likelihood = [&](long step) {
+    return -(residual_[static_cast<Eigen::Index>(directions_.neighbour(b, step))] - min_residual) / noise_variance_bin_;
+  };
+  const double off = parabolicOffset(ring_likelihood(-1), 0.0, ring_likelihood(1));
+  r.best_azimuth = corrected_ ? refineCorrected(b) : wrapAngle(directions_.azimuth(b) + off * directions_.step(b));
+  r.best_elevation = directions_.elevation(b);
   findPeaks();
   if (!r.peak_azimuth.empty()) r.peak_azimuth[0] = r.best_azimuth;  // the strongest peak is b's
 

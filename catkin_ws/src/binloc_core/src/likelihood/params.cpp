@@ -15,6 +15,12 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
                   "STFT window")
           .real("band_low_hz", &P::band_low_hz, atLeast(0.0), "Hz", "analysis band, lower edge")
           .real("band_high_hz", &P::band_high_hz, above(0.0), "Hz", "analysis band, upper edge")
+          .real("elevation_min_deg", &P::elevation_min_deg, closed(-90.0, 0.0), "deg",
+                "lowest source elevation the likelihood allows (marginalised over the range)")
+          .real("elevation_max_deg", &P::elevation_max_deg, closed(0.0, 90.0), "deg",
+                "highest source elevation the likelihood allows")
+          .real("elevation_step_deg", &P::elevation_step_deg, above(0.0), "deg",
+                "spacing of the HRTF rings loaded in the elevation range")
           .real("false_alarm_rate", &P::false_alarm_rate, open(0.0, 1.0), "",
                 "probability that a noise-only window is declared active")
           .real("noise_adaptation", &P::noise_adaptation, openClosed(0.0, 1.0), "",
@@ -36,6 +42,13 @@ const ParamTable<LikelihoodParams>& LikelihoodParams::table() {
                                                         formatNumber(p.band_low_hz) + " Hz";
           });
   return t;
+}
+
+std::vector<double> LikelihoodParams::elevationsDeg() const {
+  std::vector<double> out;
+  for (int i = 0; elevation_min_deg + i * elevation_step_deg <= elevation_max_deg + 1e-9; ++i)
+    out.push_back(elevation_min_deg + i * elevation_step_deg);
+  return out;
 }
 
 std::string LikelihoodParams::validate() const { return table().validate(*this); }

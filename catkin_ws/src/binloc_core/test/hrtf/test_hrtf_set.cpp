@@ -145,10 +145,130 @@ bool editedKemar(const std::string& path, const std::string& python_edit) {
 }
 
 TEST(HrtfSetErrors, NoHorizontalRing) {
+  // Rings from 34 to 86 deg only: nothing at 0 deg, nothing below to blend it from.
   const std::string path = "/tmp/binloc_test_no_ring.sofa";
-  if (!editedKemar(path, "p = f['SourcePosition']; a = p[:]; a[:, 1] += 2.5; p[...] = a")) GTEST_SKIP() << "no h5py";
+  if (!editedKemar(path, "p = f['SourcePosition']; a = p[:]; a[:, 1] = 50 + 0.4 * a[:, 1]; p[...] = a"))
+    GTEST_SKIP() << "no h5py";
   expectLoadError(path, "no horizontal ring");
+  expectLoadError(path, "the file's rings: 34, 38");
   std::remove(path.c_str());
+}
+
+// Maximum |ITD| of a set's grid, s.
+double largestItd(const HrtfSet& set) {
+  double out = 0.0;
+  for (size_t i = 0; i < set.size(); ++i) out = std::max(out, std::abs(set.itd(i)));
+  return out;
+}
+
+// A file without measurements at 0 deg (the KEMAR's horizontal ring moved up to the pole):
+// its horizontal ring is blended from the rings at -10 and +10 deg. Against the measured ring:
+// ITD within 40 us everywhere (the +-10 deg rings' lateral angles are up to 1.5 % smaller, the
+// largest ITDs 30-40 us smaller), and in band (500-1500 Hz) nearer the truth than either ring
+// it is blended from in most directions (measured: 65 of 72) and in sum (0.8 times the nearer one).
+TEST(HrtfSet, AHorizontalRingIsBlendedFromTheRingsAroundIt) {
+  const std::string path = "/tmp/binloc_test_blended_ring.sofa";
+  if (!editedKemar(path, "p = f['SourcePosition']; a = p[:]; a[abs(a[:, 1]) < 0.1, 1] = 90; p[...] = a"))
+    GTEST_SKIP() << "no h5py";
+  const HrtfSet blended = HrtfSet::load(path, 5.0);
+  std::remove(path.c_str());
+  EXPECT_EQ(blended.elevation(), 0.0);
+  ASSERT_EQ(blended.measuredAzimuths().size(), 72u);  // the +-10 deg rings' azimuths
+  const HrtfSet below = HrtfSet::fromRing(readSofaRing(kDefaultSofaPath, 0.0, -10.0), 5.0, "-10");
+  const HrtfSet above = HrtfSet::fromRing(readSofaRing(kDefaultSofaPath, 0.0, 10.0), 5.0, "+10");
+  const HrtfSet& full = kemar();
+  const size_t fft = 1024, lo = 12, hi = 34;
+  const auto error = [&](const HrirPair& a, const HrirPair& b) {
+    double err = 0, ref = 0;
+    for (int ear = 0; ear < 2; ++ear) {
+      const auto X = realDft((ear ? a.right : a.left).data(), a.left.size(), fft);
+      const auto Y = realDft((ear ? b.right : b.left).data(), b.left.size(), fft);
+      for (size_t k = lo; k <= hi; ++k) err += std::norm(X[k] - Y[k]), ref += std::norm(Y[k]);
+    }
+    return err / ref;
+  };
+  int nearer = 0, directions = 0;
+  double sum_blended = 0, sum_below = 0, sum_above = 0;
+  for (double deg = -175; deg <= 180; deg += 5, ++directions) {
+    const HrirPair a = blended.at(deg2rad(deg)), truth = full.at(deg2rad(deg));
+    EXPECT_NEAR((a.delay_right - a.delay_left) / full.sampleRate(),
+                (truth.delay_right - truth.delay_left) / full.sampleRate(), 40e-6)
+        << deg;
+    const double e = error(a, truth), e_below = error(below.at(deg2rad(deg)), truth),
+                 e_above = error(above.at(deg2rad(deg)), truth);
+    nearer += e < std::min(e_below, e_above);
+    sum_blended += e;
+    sum_below += e_below;
+    sum_above += e_above;
+  }
+  std::printf("blended horizontal ring: in-band error %.3f (rings at -10: %.3f, +10: %.3f), nearer in %d of %d\n",
+              sum_blended / directions, sum_below / directions, sum_above / directions, nearer, directions);
+  EXPECT_GE(nearer, directions * 3 / 4);
+  EXPECT_LT(sum_blended, 0.9 * std::min(sum_below, sum_above));
+}
+
+// Elevated rings: measured ones are the file's responses on a 5-deg grid; one between two
+// measured rings (45 deg, between 40 and 50) is blended; those outside the file are left out.
+// The interaural delays shrink with elevation (the lateral angle does).
+TEST(HrtfSet, ElevatedRingsAreLoadedAsAsked) {
+  const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, {40.0, -20.0, 0.0, 45.0, 20.0, -85.0});
+  ASSERT_EQ(set.elevated().size(), 4u);
+  const double expected[] = {-20.0, 20.0, 40.0, 45.0};
+  for (size_t r = 0; r < 4; ++r) {
+    const HrtfSet& ring = set.elevated()[r];
+    EXPECT_NEAR(rad2deg(ring.elevation()), expected[r], 1e-9);
+    EXPECT_EQ(ring.gridStep(), deg2rad(5.0));
+    EXPECT_EQ(ring.size(), 72u);
+    EXPECT_TRUE(ring.elevated().empty());
+  }
+  const HrirRing measured = readSofaRing(kDefaultSofaPath, 0.0, 20.0);
+  ASSERT_EQ(set.elevated()[1].measuredAzimuths().size(), measured.azimuths.size());
+  for (size_t m = 0; m < measured.azimuths.size(); m += 9)
+    EXPECT_EQ(set.elevated()[1].measuredLeft(m), measured.left[m]);
+  EXPECT_EQ(set.elevated()[3].measuredAzimuths().size(), 56u);  // the 40 deg ring's azimuths (denser than 50's)
+  const double horizontal = largestItd(set), at40 = largestItd(set.elevated()[2]), at45 = largestItd(set.elevated()[3]);
+  std::printf("largest ITD: %.0f us at 0 deg, %.0f us at 40 deg, %.0f us at 45 deg\n", horizontal * 1e6, at40 * 1e6,
+              at45 * 1e6);
+  EXPECT_LT(at40, 0.95 * horizontal);
+  EXPECT_LT(at45, at40);
+  EXPECT_GT(at45, 0.6 * horizontal);
+}
+
+// Irregular azimuth steps (measurements of the horizontal ring dropped here and there, gaps of
+// 5 to 20 deg): the set loads and still reproduces the dropped directions' ITDs within 40 us.
+TEST(HrtfSet, IrregularAzimuthStepsAreInterpolated) {
+  const std::string path = "/tmp/binloc_test_irregular_ring.sofa";
+  if (!editedKemar(path,
+                   "p = f['SourcePosition']; a = p[:]; m = (abs(a[:, 1]) < 0.1) & "
+                   "(((a[:, 0] > 12) & (a[:, 0] < 28)) | (a[:, 0] == 100) | ((a[:, 0] > 200) & (a[:, 0] < 232))); "
+                   "a[m, 1] = 2.5; p[...] = a"))
+    GTEST_SKIP() << "no h5py";
+  const HrtfSet irregular = HrtfSet::load(path, 1.0);
+  std::remove(path.c_str());
+  EXPECT_EQ(irregular.measuredAzimuths().size(), 72u - 3 - 1 - 6);
+  for (double deg : {15.0, 20.0, 25.0, 100.0, 205.0, 215.0, 230.0}) {
+    const size_t i = irregular.nearestIndex(deg2rad(deg));
+    EXPECT_NEAR(irregular.itd(i), kemar().itd(kemar().nearestIndex(deg2rad(deg))), 40e-6) << deg;
+  }
+}
+
+// A head measured at 48 kHz and 1 m (the KEMAR data relabelled: a head 44.1/48 the size),
+// loaded at 44.1 kHz: resampled, its ITDs 0.919 times KEMAR's, its measurement distance 1 m.
+TEST(HrtfSet, OtherRatesAndDistancesLoad) {
+  const std::string path = "/tmp/binloc_test_48k_1m.sofa";
+  if (!editedKemar(path,
+                   "f['Data.SamplingRate'][...] = 48000; p = f['SourcePosition']; a = p[:]; a[:, 2] = 1.0; "
+                   "p[...] = a"))
+    GTEST_SKIP() << "no h5py";
+  const HrtfSet other = HrtfSet::load(path, 1.0, 44100.0, {20.0});
+  std::remove(path.c_str());
+  EXPECT_EQ(other.sampleRate(), 44100.0);
+  EXPECT_NEAR(other.measuredRange(), 1.0, 1e-6);
+  ASSERT_EQ(other.elevated().size(), 1u);
+  EXPECT_EQ(other.elevated()[0].sampleRate(), 44100.0);
+  const double ratio = largestItd(other) / largestItd(kemar());
+  std::printf("48 kHz head at 44.1 kHz: largest ITD ratio %.4f (expected %.4f)\n", ratio, 44100.0 / 48000.0);
+  EXPECT_NEAR(ratio, 44100.0 / 48000.0, 0.02);
 }
 
 TEST(HrtfSetErrors, EarsInTheWrongOrder) {

@@ -1,6 +1,9 @@
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <complex>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -219,12 +222,19 @@ TEST(AzimuthEstimator, HannFramesCarryFewerEffectiveDegreesOfFreedom) {
 // variance, must follow it: mean and variance of 2000 windows against the calibrated law's,
 // within 4 standard errors (the calibration's own 4000 windows included). And the calibration is
 // deterministic: a second estimator gets the same law, another seed a different one.
-TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) {
-  const double fs = kemar().sampleRate(), std = 0.01;
+// The KEMAR set with its rings from -20 to +40 deg elevation (the default likelihood range).
+const HrtfSet& kemarElevated() {
+  static const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
+  return set;
+}
+
+// The statistic of processed noise windows has the calibrated law's mean and variance.
+void expectNullLawMatchesProcessedNoise(const HrtfSet& hrtf) {
+  const double fs = hrtf.sampleRate(), std = 0.01;
   LikelihoodParams p;
   p.initial_noise_variance = std * std;
   p.noise_adaptation = 1e-12;  // keep the true variance
-  AzimuthEstimator est(kemar(), fs, p);
+  AzimuthEstimator est(hrtf, fs, p);
   const size_t windows = 2000;
   std::mt19937_64 rng(5);
   std::normal_distribution<float> normal(0.0f, static_cast<float>(std));
@@ -246,12 +256,76 @@ TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) {
   // The maximum over directions lies well above a fixed direction's law (mean K).
   EXPECT_GT(law_mean, est.fixedDirectionShape() * est.fixedDirectionScale() + 5.0);
 
-  AzimuthEstimator again(kemar(), fs, p);
+  AzimuthEstimator again(hrtf, fs, p);
   EXPECT_EQ(again.nullLocation(), est.nullLocation());
   EXPECT_EQ(again.nullShape(), est.nullShape());
   EXPECT_EQ(again.nullScale(), est.nullScale());
   p.calibration_seed += 1;
-  EXPECT_NE(AzimuthEstimator(kemar(), fs, p).nullShape(), est.nullShape());
+  EXPECT_NE(AzimuthEstimator(hrtf, fs, p).nullShape(), est.nullShape());
+}
+
+TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) { expectNullLawMatchesProcessedNoise(kemar()); }
+
+// With the elevated rings the maximum runs over more directions: a higher null law, still the
+// processed noise's.
+TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoiseOverElevatedDirections) {
+  expectNullLawMatchesProcessedNoise(kemarElevated());
+  const AzimuthEstimator flat(kemar(), kemar().sampleRate()), raised(kemarElevated(), kemar().sampleRate());
+  EXPECT_GT(raised.nullLocation() + raised.nullShape() * raised.nullScale(),
+            flat.nullLocation() + flat.nullShape() * flat.nullScale());
+}
+
+// With the elevation range reduced to the horizontal plane, a set holding elevated rings gives
+// exactly the horizontal set's likelihood; the elevated directions change it.
+TEST(AzimuthEstimator, TheHorizontalRangeIsTheHorizontalModel) {
+  const double fs = kemar().sampleRate();
+  LikelihoodParams flat;
+  flat.elevation_min_deg = flat.elevation_max_deg = 0.0;
+  AzimuthEstimator alone(kemar(), fs), restricted(kemarElevated(), fs, flat), marginal(kemarElevated(), fs);
+  BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 3));
+  std::vector<float> x(2 * alone.windowFrames());
+  ren.render(at(deg2rad(40.0), 1.5), at(deg2rad(40.0), 1.5), x.data(), alone.windowFrames());
+  const WindowResult a = alone.process(x.data(), x.size() / 2);
+  const WindowResult& b = restricted.process(x.data(), x.size() / 2);
+  EXPECT_EQ(a.log_likelihood, b.log_likelihood);
+  EXPECT_EQ(a.best_azimuth, b.best_azimuth);
+  EXPECT_EQ(a.statistic, b.statistic);
+  EXPECT_EQ(b.best_elevation, 0.0);
+  const WindowResult& c = marginal.process(x.data(), x.size() / 2);
+  EXPECT_NE(c.log_likelihood, a.log_likelihood);
+  EXPECT_LT(degDiff(c.best_azimuth, deg2rad(40.0)), 2.0);
+}
+
+// A source 30 deg above the ears (rendered with the KEMAR ring measured there) at 20 dB: the
+// horizontal model puts it off in azimuth; the elevation marginal finds the azimuth (median
+// error over 30 windows under 1 deg, at 40 and 110 deg; measured 0.1 and 0.2 deg against 3 and 49 deg) and, in most
+// windows, the elevation.
+TEST(AzimuthEstimator, AnElevatedTalkerIsFoundInAzimuthByTheElevationMarginal) {
+  const double fs = kemar().sampleRate();
+  const HrtfSet raised = HrtfSet::fromRing(readSofaRing(kDefaultSofaPath, 0.0, 30.0), 1.0, "KEMAR at 30 deg");
+  for (const double deg : {40.0, 110.0}) {
+    AzimuthEstimator horizontal(kemar(), fs), marginal(kemarElevated(), fs);
+    BinauralRenderer ren(raised, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 5));
+    std::vector<float> x(2 * marginal.windowFrames());
+    std::vector<double> flat_errors, errors;
+    int elevation_right = 0;
+    for (int w = 0; w < 30; ++w) {
+      ren.render(at(deg2rad(deg), 1.5), at(deg2rad(deg), 1.5), x.data(), marginal.windowFrames());
+      flat_errors.push_back(degDiff(horizontal.process(x.data(), x.size() / 2).best_azimuth, deg2rad(deg)));
+      const WindowResult& r = marginal.process(x.data(), x.size() / 2);
+      errors.push_back(degDiff(r.best_azimuth, deg2rad(deg)));
+      elevation_right += std::abs(rad2deg(r.best_elevation) - 30.0) <= 10.0;
+    }
+    std::sort(flat_errors.begin(), flat_errors.end());
+    std::sort(errors.begin(), errors.end());
+    std::printf(
+        "source at %.0f deg, 30 deg up: median azimuth error %.2f deg horizontal model, %.2f deg marginal; "
+        "elevation within 10 deg in %d of 30\n",
+        deg, flat_errors[15], errors[15], elevation_right);
+    EXPECT_GT(flat_errors[15], 2.0) << deg;
+    EXPECT_LT(errors[15], 1.0) << deg;
+    EXPECT_GE(elevation_right, 20) << deg;
+  }
 }
 
 // On noise alone the detector fires at its false-alarm rate (within a factor 2), with the

@@ -110,8 +110,8 @@ int run(int argc, char** argv) {
   const binloc::Trajectory& trajectory = recording.trajectory;
   // The HRIRs are brought to the recording's rate (libmysofa), not the recording to theirs:
   // a few hundred short responses instead of minutes of audio through a sinc resampler.
-  const binloc::HrtfSet hrtf =
-      binloc::HrtfSet::load(args.count("--hrtf") ? args["--hrtf"] : binloc::kDefaultSofaPath, 1.0, audio.sample_rate);
+  const binloc::HrtfSet hrtf = binloc::HrtfSet::load(args.count("--hrtf") ? args["--hrtf"] : binloc::kDefaultSofaPath,
+                                                     1.0, audio.sample_rate, params.likelihood.elevationsDeg());
 
   binloc::OfflinePipeline pipeline(hrtf, params);
   const size_t windows = audio.frames() / pipeline.windowFrames();

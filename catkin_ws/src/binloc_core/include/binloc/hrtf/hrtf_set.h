@@ -1,6 +1,7 @@
 #pragma once
-// Head-related impulse responses of the horizontal plane, on a fine azimuth grid, from an
-// AES69 SOFA file (libmysofa).
+// Head-related impulse responses of a ring of constant elevation (the horizontal plane unless
+// said otherwise), on a fine azimuth grid, from an AES69 SOFA file (libmysofa; sofa_rings.h),
+// optionally with rings at other elevations for stage 1's elevation marginal.
 //
 // Conventions (checked against the data at load): azimuths in radians, REP-103 head frame,
 // theta = atan2(y, x): 0 ahead, +pi/2 left, range (-pi, pi]. SOFA's spherical azimuth is
@@ -11,6 +12,8 @@
 #include <complex>
 #include <string>
 #include <vector>
+
+#include "binloc/hrtf/sofa_rings.h"
 
 namespace binloc {
 
@@ -28,35 +31,30 @@ struct HrtfBins {
   std::vector<std::complex<double>> left, right;
 };
 
-/// The horizontal ring of a measured head: what an HRTF set is made from (a SOFA file's
-/// elevation-0 measurements, or a head a test builds).
-struct HrirRing {
-  double sample_rate = 0.0;                     ///< Hz
-  double range = 0.0;                           ///< m, distance of the sources from the head centre
-  size_t taps = 0;                              ///< HRIR length, samples
-  std::vector<double> azimuths;                 ///< rad, ascending in (-pi, pi]
-  std::vector<std::vector<float>> left, right;  ///< per measurement, `taps` each
-};
-
-/// The elevation-0 ring of a SOFA file, resampled to `sample_rate` when > 0. Throws like
-/// HrtfSet::load for a bad file.
-HrirRing readSofaRing(const std::string& path, double sample_rate = 0.0);
-
 class HrtfSet {
  public:
-  /// Loads the elevation-0 ring of `path` and interpolates it to a uniform azimuth grid with
-  /// `grid_step_deg` spacing (must divide 360): between two measurements, linearly in azimuth,
-  /// each ear's broadband delay (broadband_delay.h) and its delay-aligned remainder separately,
-  /// so the interaural delay is not smeared; for the few neighbour pairs whose delays do not
-  /// align them (shadowed ear, 75-125 deg) the responses themselves are blended instead. `sample_rate` > 0 resamples
-  /// the HRIRs (libmysofa) to that rate first; 0 keeps the file's rate. Throws std::runtime_error naming the file and
-  /// the problem: missing, unreadable, wrong convention (not SimpleFreeFieldHRIR, not 2 receivers), no horizontal ring,
-  /// or ears in an unexpected order.
-  static HrtfSet load(const std::string& path = kDefaultSofaPath, double grid_step_deg = 1.0, double sample_rate = 0.0);
+  /// Loads the elevation-0 ring of `path` (measured, or blended from the rings around it) and interpolates it to a
+  /// uniform azimuth grid with `grid_step_deg` spacing (must divide 360): between two measurements, linearly in
+  /// azimuth, each ear's broadband delay (broadband_delay.h) and its delay-aligned remainder separately, so the
+  /// interaural delay is not smeared; for the few neighbour pairs whose delays do not align them (shadowed ear, 75-125
+  /// deg) the responses themselves are blended instead. `sample_rate` > 0 resamples the HRIRs (libmysofa) to that rate
+  /// first; 0 keeps the file's rate. Throws std::runtime_error naming the file and the problem: missing, unreadable,
+  /// wrong convention (not SimpleFreeFieldHRIR, not 2 receivers), no horizontal ring, or ears in an unexpected order.
+  /// `elevations_deg`: rings at these elevations (not 0) are loaded too, on a grid of
+  /// elevatedGridStepDeg(grid_step_deg), as elevated(); those the file neither holds nor brackets
+  /// (sofa_rings.h) are left out.
+  static HrtfSet load(const std::string& path = kDefaultSofaPath, double grid_step_deg = 1.0, double sample_rate = 0.0,
+                      const std::vector<double>& elevations_deg = {});
   /// The same from a ring already read; `origin` names it in error messages.
   static HrtfSet fromRing(const HrirRing& ring, double grid_step_deg, const std::string& origin);
 
   double sampleRate() const { return sample_rate_; }
+  double elevation() const { return elevation_; }  ///< rad, of this ring
+  /// Rings at other elevations (load's elevations_deg), ascending in elevation; none unless asked.
+  const std::vector<HrtfSet>& elevated() const { return elevated_; }
+  /// Azimuth step of the elevated rings, deg: at least 5 (they serve a marginal over elevation,
+  /// interpolated in azimuth, not the fine grid's argmax), a divisor of 360.
+  static double elevatedGridStepDeg(double grid_step_deg) { return grid_step_deg < 5.0 ? 5.0 : grid_step_deg; }
   size_t size() const { return azimuths_.size(); }                   ///< grid points
   size_t taps() const { return taps_; }                              ///< HRIR length, samples
   const std::vector<double>& azimuths() const { return azimuths_; }  ///< rad, ascending from -pi
@@ -95,6 +93,8 @@ class HrtfSet {
   void interpolate(double azimuth_rad, HrirPair* out) const;
 
   double sample_rate_ = 0.0;
+  double elevation_ = 0.0;
+  std::vector<HrtfSet> elevated_;
   size_t taps_ = 0;
   double grid_step_ = 0.0;
   double measured_range_ = 0.0;

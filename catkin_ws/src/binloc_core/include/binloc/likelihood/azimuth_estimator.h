@@ -32,6 +32,7 @@
 #include <fftw3.h>
 
 #include "binloc/hrtf/hrtf_set.h"
+#include "binloc/likelihood/elevation_marginal.h"
 #include "binloc/likelihood/params.h"
 #include "binloc/likelihood/stft_noise_law.h"
 
@@ -43,6 +44,9 @@ struct WindowResult {
   /// Argmax of L refined between grid points, rad: for the Hann window on L of the STFT model
   /// corrected to second order in the HRIR length (see AzimuthEstimator::correctedResidual)
   double best_azimuth = 0.0;
+  /// Elevation of the best direction, rad: the ring of the HRTF set (LikelihoodParams'
+  /// elevation range) whose direction explains the window best; 0 with the horizontal ring alone.
+  double best_elevation = 0.0;
   std::vector<double> peak_azimuth;         ///< local maxima of L (refined), strongest first (= best_azimuth), rad
   std::vector<double> peak_log_likelihood;  ///< L at those peaks (<= 0)
   bool valid = false;                       ///< false: non-finite samples, a silent (all-zero) window, or no
@@ -108,6 +112,8 @@ class AzimuthEstimator {
 
   LikelihoodParams params_;
   double sample_rate_;
+  /// The directions of the likelihood: the HRTF grid, then the elevated rings in range.
+  ElevationMarginal directions_;
   size_t window_frames_, stft_frames_, bin_lo_, bin_hi_;
   double window_energy_;  ///< sum of squared window samples: noise variance per bin / per sample
   std::vector<double> window_;
@@ -115,7 +121,7 @@ class AzimuthEstimator {
   fftw_complex* spectrum_ = nullptr;  ///< fftw_malloc'd frame_length/2+1 bins
   fftw_plan plan_ = nullptr;
 
-  // Per grid direction and band bin: residual weights |H_R|^2/|H|^2, |H_L|^2/|H|^2 and the
+  // Per direction (directions_) and band bin: residual weights |H_R|^2/|H|^2, |H_L|^2/|H|^2 and the
   // cross term H_R conj(H_L)/|H|^2, laid out as one row per direction so that
   // residual(theta) = W * [S_LL; S_RR; Re S_LR; Im S_LR] is one matrix-vector product.
   Eigen::MatrixXd weights_;
@@ -131,7 +137,7 @@ class AzimuthEstimator {
   std::vector<std::complex<double>> model_;
   std::vector<std::complex<double>> blend_;  ///< one direction's 6 blocks, blended (scratch)
   bool corrected_ = false;                   ///< refine the argmax on the second-order model (Hann window)
-  std::vector<double> itd_samples_;          ///< per grid direction
+  std::vector<double> itd_samples_;          ///< per direction
   int max_shift_ = 0, alignment_ = 0;
   size_t margin_ = 0;                           ///< frame grid offset, samples
   std::vector<std::complex<double>> rotation_;  ///< e^{j w_f d} per band bin f and shift d

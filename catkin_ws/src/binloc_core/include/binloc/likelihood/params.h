@@ -2,6 +2,7 @@
 // Parameters of the stage-1 azimuth pseudo-likelihood and activity detector.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "binloc/common/param_table.h"
 
@@ -32,6 +33,14 @@ struct LikelihoodParams {
   /// 300 to 3000 Hz gives sharper peaks at the cost of more noise-only bins.
   double band_low_hz = 500.0;
   double band_high_hz = 1500.0;
+  /// Elevation range of the source, deg (the HRTF set's rings in it: HrtfSet::load's
+  /// elevations, elevationsDeg()): the likelihood is marginalised over it (elevation_marginal.h),
+  /// so that a talker above or below the ears is placed right in azimuth. The horizontal ring
+  /// is always used; min = max = 0 is the horizontal model alone (the seed paper's).
+  double elevation_min_deg = -20.0;
+  double elevation_max_deg = 40.0;
+  /// Spacing of the rings in that range, deg (the MIT KEMAR measured every 10 deg).
+  double elevation_step_deg = 10.0;
   /// Probability that a noise-only window is declared active.
   double false_alarm_rate = 1e-3;
   /// Exponential forgetting factor of the noise variance, per inactive window (0 < a <= 1).
@@ -50,6 +59,9 @@ struct LikelihoodParams {
   size_t calibration_windows = 4000;
   unsigned calibration_seed = 20130614;
 
+  /// The elevations of the range, deg, from elevation_min_deg every elevation_step_deg: the
+  /// rings to load (HrtfSet::load).
+  std::vector<double> elevationsDeg() const;
   /// Empty when the parameters are consistent, else a one-line message naming the parameter.
   std::string validate() const;
   /// The `likelihood` section of a parameter file (`window` is "hann" or "rectangular").
