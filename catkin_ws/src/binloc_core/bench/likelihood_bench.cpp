@@ -3,8 +3,9 @@
 // BM_ProcessWindow: time of AzimuthEstimator::process for one 50 ms window, 2 channels at
 // 44.1 kHz, 1-degree grid (360 directions), default parameters. Goal: <= 0.2 ms on one core.
 //
-// BM_ProcessWindowElevated: the same with the rings from -20 to +40 deg elevation (the default
-// likelihood range; 792 directions). Goal: <= 0.2 ms.
+// BM_ProcessWindowElevated/<band_high_hz>: the same with the rings from -20 to +40 deg elevation
+// (the default likelihood range; 792 directions) and the band from 500 Hz to band_high_hz.
+// Goal: <= 0.2 ms.
 //
 // BM_Construct/<rate_hz>: AzimuthEstimator construction with default parameters (the HRTF loaded
 // once outside the loop): FFTW plan, band HRTF weights, the fixed-direction law and the
@@ -63,7 +64,9 @@ BENCHMARK(BM_ProcessWindow)->Unit(benchmark::kMicrosecond);
 void BM_ProcessWindowElevated(benchmark::State& state) {
   static const HrtfSet elevated = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
   const double fs = elevated.sampleRate();
-  AzimuthEstimator est(elevated, fs);
+  LikelihoodParams params;
+  params.band_high_hz = static_cast<double>(state.range(0));
+  AzimuthEstimator est(elevated, fs, params);
   BinauralRenderer ren(elevated, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 1));
   std::vector<float> x(2 * est.windowFrames());
   const Eigen::Vector2d p(1.0, 0.5);
@@ -71,7 +74,12 @@ void BM_ProcessWindowElevated(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(est.process(x.data(), est.windowFrames()).best_azimuth);
   state.counters["directions"] = static_cast<double>(360 + 72 * elevated.elevated().size());
 }
-BENCHMARK(BM_ProcessWindowElevated)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ProcessWindowElevated)
+    ->Arg(1500)
+    ->Arg(3000)
+    ->Arg(4000)
+    ->ArgName("band_high_hz")
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_Construct(benchmark::State& state) {
   const double fs = static_cast<double>(state.range(0));

@@ -1,4 +1,6 @@
-# Stage 1 output for one analysis window: the concentrated log-likelihood over azimuth.
+# Stage 1 output for one analysis window: the concentrated log-likelihood over azimuth,
+# marginalised over the source's elevation within the likelihood's elevation range (the HRTF
+# rings from likelihood.elevation_min_deg to elevation_max_deg; 0 to 0: the horizontal model).
 # header.stamp is the time of the window's centre; azimuths are in header.frame_id ("head"),
 # REP-103: 0 ahead, +pi/2 left, in (-pi, pi].
 std_msgs/Header header
