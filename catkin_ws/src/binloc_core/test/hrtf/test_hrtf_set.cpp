@@ -11,6 +11,7 @@
 #include "binloc/hrtf/broadband_delay.h"
 #include "binloc/hrtf/real_dft.h"
 #include "binloc/hrtf/hrtf_set.h"
+#include "edited_sofa.h"
 
 namespace binloc {
 namespace {
@@ -135,14 +136,7 @@ TEST(HrtfSetErrors, WrongConvention) {
   std::remove(path.c_str());
 }
 
-// Copies of the KEMAR file edited with h5py (python3-h5py, in debian-packages.txt); the edit
-// keeps the file's netCDF layout so that libmysofa still reads it. Skipped without h5py.
-bool editedKemar(const std::string& path, const std::string& python_edit) {
-  const std::string cmd = "/usr/bin/python3 -c \"import shutil, h5py; shutil.copy('" + std::string(kDefaultSofaPath) +
-                          "', '" + path + "'); f = h5py.File('" + path + "', 'r+'); " + python_edit +
-                          "; f.close()\" 2>/dev/null";
-  return std::system(cmd.c_str()) == 0;
-}
+using testing::editedKemar;
 
 TEST(HrtfSetErrors, NoHorizontalRing) {
   // Rings from 34 to 86 deg only: nothing at 0 deg, nothing below to blend it from.

@@ -16,6 +16,7 @@
 #include "binloc/common/gaussian_mixture.h"
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
+#include "../hrtf/edited_sofa.h"
 #include "recording.h"
 
 using namespace binloc;
@@ -103,6 +104,30 @@ TEST(ReplayCli, WritesOneRowPerFilterStep) {
   cov << last[3], last[4], last[4], last[5];
   EXPECT_NEAR(last[6], entropy(cov), 1e-9);
   EXPECT_GE(last[7], 1.0);
+}
+
+// Another head's SOFA file through --hrtf: no horizontal ring (the KEMAR's moved to the pole:
+// the tool blends it from the rings at +-10 deg), measured at 1 m, at 44.1 kHz for a 48 kHz
+// recording. The replay runs and ends within 3 deg of the source, as with the file itself.
+TEST(ReplayCli, AnotherHeadsSofaFileWorksEndToEnd) {
+  const std::string sofa = kDir + "replay_other_head.sofa", out = kDir + "replay_est_other_head.csv";
+  if (!binloc::testing::editedKemar(sofa,
+                                    "p = f['SourcePosition']; a = p[:]; a[abs(a[:, 1]) < 0.1, 1] = 90; "
+                                    "a[:, 2] = 1.0; p[...] = a"))
+    GTEST_SKIP() << "no h5py";
+  const Result r =
+      replay("--wav " + files().wav + " --trajectory " + files().trajectory + " --out " + out + " --hrtf " + sofa);
+  std::remove(sofa.c_str());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  std::vector<double> v;
+  std::stringstream s(last);
+  std::string field;
+  while (std::getline(s, field, ',')) v.push_back(std::stod(field));
+  ASSERT_EQ(v.size(), 10u) << last;
+  EXPECT_LT(std::abs(angleDiff(std::atan2(v[9], v[8]), std::atan2(kSource.y(), kSource.x()))), deg2rad(3.0));
 }
 
 TEST(ReplayCli, EmptyFieldsBeforeInitialisation) {
