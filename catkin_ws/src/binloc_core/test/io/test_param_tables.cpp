@@ -125,11 +125,11 @@ TEST(ParamTables, EveryControllerKeyIsReadIntoItsOwnMember) {
 TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   // The keys as the parameter files (docs, scenarios, bags' params) spell them: a key dropped
   // or renamed in a table would make a file that works refused.
-  EXPECT_EQ(
-      LikelihoodParams::table().names(),
-      (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window", "band_low_hz",
-                                "band_high_hz", "false_alarm_rate", "noise_adaptation", "initial_noise_variance",
-                                "max_peaks", "calibration_windows", "calibration_seed"}));
+  EXPECT_EQ(LikelihoodParams::table().names(),
+            (std::vector<std::string>{
+                "window_s", "frame_length", "hop", "interaural_alignment", "window", "band_low_hz", "band_high_hz",
+                "elevation_min_deg", "elevation_max_deg", "elevation_step_deg", "false_alarm_rate", "noise_adaptation",
+                "initial_noise_variance", "max_peaks", "calibration_windows", "calibration_seed"}));
   EXPECT_EQ(FilterParams::table().names(), (std::vector<std::string>{"odometry_translation_variance",
                                                                      "odometry_rotation_variance",
                                                                      "source_motion_density",

@@ -9,9 +9,11 @@ namespace binloc {
 namespace {
 
 // The real-time component calls process() at 20 Hz: no heap allocation after construction,
-// for valid, silent and non-finite windows alike.
+// for valid, silent and non-finite windows alike, with the elevated rings of the default
+// elevation range (the marginal over elevation included).
 TEST(AzimuthEstimator, ProcessDoesNotAllocate) {
-  const HrtfSet hrtf = HrtfSet::load();
+  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
+  ASSERT_EQ(hrtf.elevated().size(), 6u);
   LikelihoodParams p;
   p.calibration_windows = 100;
   AzimuthEstimator est(hrtf, hrtf.sampleRate(), p);
