@@ -33,8 +33,9 @@ struct LikelihoodParams {
   /// converges faster (independent scenes, espeak-ng speech at 20 dB, 10 seeds: time to -4 nats
   /// 7.5 s against 9.3 s, final range error 0.5 % against 1.1 %, azimuth 0.11 against 0.15 deg)
   /// and so reaches, in one of the 10, the filter's known failure at the switch from rotation to
-  /// translation; it costs 2.2 times the time per window with the elevated rings (0.27 ms, over
-  /// stage 1's 0.2 ms budget), and the paper's band noise gains nothing: the default stays.
+  /// translation; it costs 1.8 to 2.7 times the time per window with the elevated rings (0.18 to
+  /// 0.27 ms CPU, likelihood_bench: at or over stage 1's 0.2 ms budget), and the paper's band noise gains nothing: the
+  /// default stays.
   double band_low_hz = 500.0;
   double band_high_hz = 1500.0;
   /// Elevation range of the source, deg (the HRTF set's rings in it: HrtfSet::load's
