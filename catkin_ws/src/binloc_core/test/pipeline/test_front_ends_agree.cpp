@@ -141,7 +141,9 @@ class ComponentFeed {
 }  // namespace
 
 TEST(FrontEnds, TheComponentTheReplayAndTheSimulatorsChainGiveTheSamePosteriorEveryWindow) {
-  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, kRate);
+  // The rings the component loads for its likelihood's elevation range (renderAudio uses the
+  // horizontal ring).
+  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, kRate, likelihoodParams().elevationsDeg());
   const std::vector<float> audio = renderAudio(hrtf);
 
   ComponentFeed component(audio);
