@@ -127,7 +127,8 @@ TEST(ParamTables, TheTablesHoldTheKeysThatParameterFilesUse) {
   // or renamed in a table would make a file that works refused.
   EXPECT_EQ(LikelihoodParams::table().names(),
             (std::vector<std::string>{"window_s", "frame_length", "hop", "interaural_alignment", "window",
-                                      "band_low_hz", "band_high_hz", "false_alarm_rate", "noise_adaptation",
+                                      "band_low_hz", "band_high_hz", "elevation_min_deg", "elevation_max_deg",
+                                      "elevation_step_deg", "false_alarm_rate", "noise_adaptation",
                                       "initial_noise_variance", "noise_shape_adaptation", "noise_max_coherence",
                                       "noise_learning_s", "noise_relearn_ratio", "noise_change_threshold", "max_peaks",
                                       "calibration_windows", "calibration_seed"}));

@@ -2,6 +2,7 @@
 // Parameters of the stage-1 azimuth pseudo-likelihood and activity detector.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "binloc/common/param_table.h"
 
@@ -28,10 +29,23 @@ struct LikelihoodParams {
   StftWindow window = StftWindow::kHann;
   /// Analysis band, Hz. Default: the paper's source (white noise through a 1 kHz wide band-pass
   /// centred on 1 kHz), which is also where speech has most of its energy (first formant and the
-  /// lower second formant) and where the interaural phase is unambiguous. For wide-band speech
-  /// 300 to 3000 Hz gives sharper peaks at the cost of more noise-only bins.
+  /// lower second formant) and where the interaural phase is unambiguous. Up to 3 kHz speech
+  /// converges faster (independent scenes, espeak-ng speech at 20 dB, 10 seeds: time to -4 nats
+  /// 7.5 s against 9.3 s, final range error 0.5 % against 1.1 %, azimuth 0.11 against 0.15 deg)
+  /// and so reaches, in one of the 10, the filter's known failure at the switch from rotation to
+  /// translation; it costs 1.8 to 2.7 times the time per window with the elevated rings (0.18 to
+  /// 0.27 ms CPU, likelihood_bench: at or over stage 1's 0.2 ms budget), and the paper's band noise gains nothing: the
+  /// default stays.
   double band_low_hz = 500.0;
   double band_high_hz = 1500.0;
+  /// Elevation range of the source, deg (the HRTF set's rings in it: HrtfSet::load's
+  /// elevations, elevationsDeg()): the likelihood is marginalised over it (elevation_marginal.h),
+  /// so that a talker above or below the ears is placed right in azimuth. The horizontal ring
+  /// is always used; min = max = 0 is the horizontal model alone (the seed paper's).
+  double elevation_min_deg = -20.0;
+  double elevation_max_deg = 40.0;
+  /// Spacing of the rings in that range, deg (the MIT KEMAR measured every 10 deg).
+  double elevation_step_deg = 10.0;
   /// Probability that a noise-only window is declared active.
   double false_alarm_rate = 1e-3;
   /// Exponential forgetting factor of the noise variance, per inactive window (0 < a <= 1).
@@ -71,6 +85,9 @@ struct LikelihoodParams {
   size_t calibration_windows = 4000;
   unsigned calibration_seed = 20130614;
 
+  /// The elevations of the range, deg, from elevation_min_deg every elevation_step_deg: the
+  /// rings to load (HrtfSet::load).
+  std::vector<double> elevationsDeg() const;
   /// Empty when the parameters are consistent, else a one-line message naming the parameter.
   std::string validate() const;
   /// The `likelihood` section of a parameter file (`window` is "hann" or "rectangular").
