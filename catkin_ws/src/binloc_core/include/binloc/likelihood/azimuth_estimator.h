@@ -134,7 +134,8 @@ class AzimuthEstimator {
   fftw_complex* spectrum_ = nullptr;  ///< fftw_malloc'd frame_length/2+1 bins
   fftw_plan plan_ = nullptr;
 
-  // Per direction (directions_: every ring of the elevation range) and band bin: capture weights under the noise model's whitening Q
+  // Per direction (directions_: every ring of the elevation range) and band bin: capture weights under the noise
+  // model's whitening Q
   // (|H_L|^2, |H_R|^2, 2 Re c, -2 Im c) / (H^H Q H), c = conj(H_L) H_R, laid out as one row per
   // direction so that the captured energy W * [M_LL; M_RR; Re M_LR; Im M_LR] (M = Q S Q per bin,
   // see noise_model.h) is one matrix-vector product. Rebuilt when Q is renewed.
