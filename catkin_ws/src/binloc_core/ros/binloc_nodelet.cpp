@@ -377,6 +377,7 @@ void BinlocNodelet::publisherLoop() {
       toMsg(last_state_, state);
       state_pub_.publish(state);
       timing_.stateRead(last_state_);
+      if (last_state_.paused_on) publishFeedback();  // no posterior comes while the audio or tf is out
     }
     diagnostics_->update();
   }
@@ -417,14 +418,17 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
     tf_broadcaster_->sendTransform(t);
   }
 
-  // Feedback to the goal that runs now.
+  feedback_.entropy = goalEntropy(port);
+  feedback_.estimate = *msg;
+  publishFeedback();
+}
+
+void BinlocNodelet::publishFeedback() {
+  // To the goal that runs now: the newest estimate, and the outage it is paused on.
+  feedback_.paused_on = last_state_.paused_on.name();
+  feedback_.paused_for = last_state_.paused_for;
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  if (Server::GoalHandle* running = goals_.find(last_state_.activity_instance)) {
-    binloc_msgs::LocalizeFeedback feedback;
-    feedback.entropy = goalEntropy(port);
-    feedback.estimate = *msg;
-    running->publishFeedback(feedback);
-  }
+  if (Server::GoalHandle* running = goals_.find(last_state_.activity_instance)) running->publishFeedback(feedback_);
 }
 
 void BinlocNodelet::publishCommand(const CommandPort& port) {

@@ -62,6 +62,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   void publishPosterior(const binloc::component::PosteriorPort& port);
   void publishCommand(const binloc::component::CommandPort& port);
   void finishGoal(const binloc::component::ActivityEvent& event);
+  void publishFeedback();
   void publishNeckLcm();
 
   // diagnostics (the others are the component's policy, diagnostics.h)
@@ -85,6 +86,7 @@ class BinlocNodelet : public nodelet::Nodelet {
   // goals (goal callbacks and the publisher thread; the mutex spans localize() and accept())
   std::mutex goals_mutex_;
   binloc::component::GoalBook<Server::GoalHandle> goals_;
+  binloc_msgs::LocalizeFeedback feedback_;  // publisher thread
 
   // joint input (joint_states of the head's joints, controller.joints, and the drive's diagnostics)
   std::vector<std::string> joint_names_;

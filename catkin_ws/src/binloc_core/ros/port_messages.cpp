@@ -135,6 +135,9 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
     a.name = port.activity;
     a.instance = port.activity_instance;
     a.codel = codelStateName(port.codel);
+    a.paused_on = port.paused_on.name();
+    a.pause_detail = port.paused_on.detail;
+    a.paused_for = port.paused_for;
     msg.activities.push_back(a);
   }
   msg.last_exception = port.last_exception.name();
@@ -143,6 +146,7 @@ void toMsg(const StatePort& port, binloc_msgs::ComponentState& msg) {
   msg.windows = port.windows;
   msg.filter_steps = port.filter_steps;
   msg.audio_gaps = port.audio_gaps;
+  msg.activity_pauses = port.pauses;
   msg.audio_dropped_chunks = port.audio_dropped_chunks;
   msg.late_chunk_waits = port.late_chunk_waits;
   msg.audio_age = port.audio_age;

@@ -9,6 +9,7 @@ string strategy
 uint64 windows                 # stage-1 windows analysed
 uint64 filter_steps
 uint64 audio_gaps              # lost-samples events detected in the audio stream
+uint64 activity_pauses         # Localize pauses on short outages (outage_grace) since the start
 uint64 audio_dropped_chunks    # chunks refused because every slot was in flight
 uint64 late_chunk_waits        # filter runs that waited (at most late_chunk_grace) for an overdue chunk
 float64 audio_age              # s since the newest audio chunk arrived; -1 before the first

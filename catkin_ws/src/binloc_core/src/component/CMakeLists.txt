@@ -11,6 +11,7 @@ add_library(binloc_component
   exception.cpp
   goal_book.cpp
   maths_pipeline.cpp
+  outage_pause.cpp
   ports.cpp
   pose_history.cpp
   publish_timing.cpp
@@ -31,7 +32,8 @@ if(CATKIN_ENABLE_TESTING)
     ${component_test_dir}/test_posterior_port.cpp
     ${component_test_dir}/test_component_options.cpp
     ${component_test_dir}/test_diagnostics.cpp
-    ${component_test_dir}/test_goal_book.cpp)
+    ${component_test_dir}/test_goal_book.cpp
+    ${component_test_dir}/test_outage_pause.cpp)
   target_link_libraries(test_component binloc_component gtest_main)
   # Its own binary: it replaces malloc and the global operator new to count allocations.
   catkin_add_gtest(test_component_no_alloc ${component_test_dir}/test_no_alloc.cpp)

@@ -25,7 +25,10 @@ const ParamTable<Attributes>& Attributes::table() {
           .real("phase_margin", &A::phase_margin, closed(0.0, 0.02), "s",
                 "time between a chunk's arrival and the filter release")
           .real("late_chunk_grace", &A::late_chunk_grace, closed(0.0, 0.02), "s",
-                "longest wait of the phase-locked filter for an overdue chunk");
+                "longest wait of the phase-locked filter for an overdue chunk")
+          .real("outage_grace", &A::outage_grace, closed(0.0, 60.0), "s",
+                "longest pause of a Localize goal on an audio, tf or neck outage before it ends with the "
+                "outage's exception (0: it ends at once)");
   return t;
 }
 

@@ -322,6 +322,7 @@ CodelState Component::startCodel() {
   goal_gaps_ = audio_.gaps();
   goal_tf_misses_ = tf_misses_;
   goal_threshold_ = goal_.entropy_threshold;
+  pause_.clear();
   if (goal_.strategy[0] != '\0' && std::strcmp(goal_.strategy, attrs_.strategy) != 0) {
     copyName(attrs_.strategy, goal_.strategy);
     pipeline_->selectStrategy(attrs_.strategy);
@@ -330,20 +331,32 @@ CodelState Component::startCodel() {
   return CodelState::kExec;
 }
 
-CodelState Component::execCodel() {
-  const std::int64_t now = options_.clock();
+// The inputs' outage now (code none: nominal). A gap or a tf miss is an event: it is taken
+// once, so the pause it starts ends at the next step without a new one.
+Exception Component::outage(std::int64_t now_ns) {
   Exception e;
   const std::int64_t audio_ref = std::max(last_audio_ns_, goal_start_ns_);
   if (neck_.fault) {
     e.raise(ExceptionCode::kNeckFault, "neck drive fault: %s", neck_.detail);
-  } else if (seconds(now - audio_ref) > attrs_.no_audio_timeout) {
-    e.raise(ExceptionCode::kNoAudio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now - audio_ref),
+  } else if (seconds(now_ns - audio_ref) > attrs_.no_audio_timeout) {
+    e.raise(ExceptionCode::kNoAudio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now_ns - audio_ref),
             attrs_.no_audio_timeout);
   } else if (audio_.gaps() != goal_gaps_) {
     e = last_gap_;
   } else if (tf_misses_ != goal_tf_misses_) {
     e = last_tf_miss_;
-  } else if (goal_.timeout > 0.0 && seconds(now - goal_start_ns_) > goal_.timeout) {
+  }
+  goal_gaps_ = audio_.gaps();
+  goal_tf_misses_ = tf_misses_;
+  return e;
+}
+
+CodelState Component::execCodel() {
+  const std::int64_t now = options_.clock();
+  const bool was_paused = pause_.paused();
+  Exception e;
+  const OutagePause::Verdict verdict = pause_.step(outage(now), now, attrs_.outage_grace, &e);
+  if (!e && goal_.timeout > 0.0 && seconds(now - goal_start_ns_) > goal_.timeout) {  // paused or not
     e.raise(ExceptionCode::kTimeout, "entropy still above %.3f nats after the goal's %.1f s", goal_threshold_,
             goal_.timeout);
   }
@@ -355,6 +368,13 @@ CodelState Component::execCodel() {
   if (goalEntropy(post) < goal_threshold_) {  // every track initialised and certain
     localize_.succeed();
     return CodelState::kStop;
+  }
+  if (verdict == OutagePause::Verdict::kPause) {
+    // The drives hold still (fresh zero commands, not their watchdog) while the inputs are out;
+    // the controller starts again from rest when they return.
+    if (!was_paused) pipeline_->resetControl();
+    publishZeroCommand();
+    return CodelState::kExec;
   }
   CommandPort& cmd = command_.back();
   pipeline_->control(neck_.joints, cmd);
@@ -370,6 +390,10 @@ CodelState Component::execCodel() {
 
 void Component::stopCodel() {
   pipeline_->resetControl();
+  publishZeroCommand();
+}
+
+void Component::publishZeroCommand() {
   CommandPort& cmd = command_.back();
   cmd.moving = false;
   cmd.base_vx = cmd.base_vy = cmd.base_wz = 0.0;
@@ -382,6 +406,7 @@ void Component::stopCodel() {
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = posterior_.lastPublished().header.stamp;
   cmd.header.audio_arrival_ns = 0;
+  cmd.header.release_ns = control_release_ns_;
   copyName(cmd.strategy, attrs_.strategy);
   command_.publish();
 }
@@ -397,6 +422,9 @@ void Component::cycleEnd(std::int64_t) {
   s.header.stamp = posterior_.lastPublished().header.stamp;
   s.codel = localize_.state();
   s.activity_instance = localize_.instance();
+  s.paused_on = pause_.cause();
+  s.paused_for = pause_.pausedFor(options_.clock());
+  s.pauses = pause_.pauses();
   s.last_exception = last_exception_;
   s.audio_gaps = audio_.gaps();
   s.audio_dropped_chunks = audio_dropped_.load(std::memory_order_relaxed);

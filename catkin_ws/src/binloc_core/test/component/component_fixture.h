@@ -31,6 +31,7 @@ class ComponentTest : public ::testing::Test {
     options.clock = scriptedClock;
     Attributes attributes;
     attributes.phase_lock = false;  // releases are scripted here
+    attributes.outage_grace = 0.0;  // an outage ends the goal at once; test_outage_pause sets its own
     component = std::make_unique<Component>(std::make_unique<ScriptedPipeline>(script), attributes, options);
   }
 

@@ -47,9 +47,11 @@ TEST(Attributes, TheSetParamNamesAreTheTableAndEachSetsItsOwnAttribute) {
       {"no_audio_timeout", &Attributes::no_audio_timeout},
       {"tf_tolerance", &Attributes::tf_tolerance},
       {"phase_margin", &Attributes::phase_margin},
-      {"late_chunk_grace", &Attributes::late_chunk_grace}};
-  EXPECT_EQ(Attributes::table().names(), (std::vector<std::string>{"no_audio_timeout", "tf_tolerance", "phase_lock",
-                                                                   "phase_margin", "late_chunk_grace"}));
+      {"late_chunk_grace", &Attributes::late_chunk_grace},
+      {"outage_grace", &Attributes::outage_grace}};
+  EXPECT_EQ(Attributes::table().names(),
+            (std::vector<std::string>{"no_audio_timeout", "tf_tolerance", "phase_lock", "phase_margin",
+                                      "late_chunk_grace", "outage_grace"}));
   for (const auto& [name, member] : reals) {
     Attributes a;
     std::string error;

@@ -6,7 +6,8 @@
 // sample), the exact odom -> head tf at the end of the chunk and the neck's joint state.
 // Parameters (private): source_x, source_y (m, odom), sample_rate (44100), chunk_frames (441),
 // snr_db (20), seed (1), audio (true: false publishes tf only), stop_audio_after (s, <= 0:
-// never), hrtf (SOFA path). Fault injection into the audio of chunk number k (0: never):
+// never) for stop_audio_for (s, <= 0: for good; the sample indices run on, as when a card
+// stalls), hrtf (SOFA path). Fault injection into the audio of chunk number k (0: never):
 // nan_every_chunks n (one NaN sample when k % n == n - 1), inf_every_chunks n (+Inf and -Inf
 // when k % n == n / 2), silence_every_chunks n with silence_chunks m (all zeros when
 // k % n < m; silence wins over NaN and Inf), all only before faults_until s (<= 0: always);
@@ -50,6 +51,7 @@ class World {
     pnh.param("seed", seed, seed);
     pnh.param("audio", audio_, true);
     pnh.param("stop_audio_after", stop_after_, 0.0);
+    pnh.param("stop_audio_for", stop_for_, 0.0);
     pnh.param("hrtf", hrtf_path, hrtf_path);
     pnh.param("nan_every_chunks", nan_every_, 0);
     pnh.param("inf_every_chunks", inf_every_, 0);
@@ -121,7 +123,8 @@ class World {
         tf_pause_after_ > 0.0 && since_start >= tf_pause_after_ && since_start < tf_pause_after_ + tf_pause_for_;
     if (index_ == 0) broadcast(head0, t0);
     if (!tf_paused) broadcast(head1, t0 + ros::Duration(dt));  // the next chunk's first sample: no repeated stamp
-    const bool stopped = stop_after_ > 0.0 && (t0 - start_).toSec() > stop_after_;
+    const bool stopped =
+        stop_after_ > 0.0 && since_start > stop_after_ && (stop_for_ <= 0.0 || since_start <= stop_after_ + stop_for_);
     if (audio_ && !stopped) {
       binloc_msgs::BinauralAudioPtr msg(new binloc_msgs::BinauralAudio);
       msg->header.stamp = t0;
@@ -165,7 +168,8 @@ class World {
   }
 
   Eigen::Vector2d source_;
-  double rate_ = 44100.0, stop_after_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0, tf_pause_for_ = 0.0;
+  double rate_ = 44100.0, stop_after_ = 0.0, stop_for_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0,
+         tf_pause_for_ = 0.0;
   int chunk_ = 441, nan_every_ = 0, inf_every_ = 0, silence_every_ = 0, silence_chunks_ = 0;
   int wait_for_subscribers_ = 0;
   bool started_ = false;

@@ -18,6 +18,7 @@ struct Attributes {
   bool phase_lock = true;                      // align the filter releases to the audio chunk arrivals
   double phase_margin = 0.002;                 // s between a chunk's arrival and the filter release
   double late_chunk_grace = 0.004;             // s the phase-locked filter waits at most for an overdue chunk
+  double outage_grace = 2.0;                   // s a Localize goal stays paused on an outage before it ends
 
   /// The numeric attributes: the SetParam service's names and the nodelet's parameters of the
   /// same names (strategy has its own service).

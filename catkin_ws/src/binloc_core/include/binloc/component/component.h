@@ -22,6 +22,7 @@
 #include "binloc/component/attributes.h"
 #include "binloc/component/audio_input.h"
 #include "binloc/component/exception.h"
+#include "binloc/component/outage_pause.h"
 #include "binloc/component/pipeline.h"
 #include "binloc/component/pose_history.h"
 #include "binloc/component/ports.h"
@@ -150,6 +151,8 @@ class Component : private ActivityCodels {
   void lockPhase(std::int64_t release_ns);
   void awaitOverdueChunk(std::int64_t release_ns);
   void emitEnd(std::uint32_t instance, ActivityEnd end, const Exception& exception);
+  Exception outage(std::int64_t now_ns);
+  void publishZeroCommand();
 
   CodelState startCodel() override;
   CodelState execCodel() override;
@@ -190,6 +193,7 @@ class Component : private ActivityCodels {
   LocalizeGoal goal_, pending_goal_;
   std::int64_t goal_start_ns_ = 0;
   std::uint64_t goal_gaps_ = 0, goal_tf_misses_ = 0;
+  OutagePause pause_;
   double goal_threshold_ = 0.0;
   std::uint64_t command_seq_ = 0, state_seq_ = 0;
 

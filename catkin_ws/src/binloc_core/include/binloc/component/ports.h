@@ -107,6 +107,9 @@ struct StatePort {
   char activity[kNameSize] = "Localize";
   CodelState codel = CodelState::kEther;
   std::uint32_t activity_instance = 0;  // goal sequence number of the running instance (0: none)
+  Exception paused_on;                  // the outage the running instance is paused on (none: running)
+  double paused_for = 0.0;              // s the pause has lasted
+  std::uint64_t pauses = 0;             // Localize pauses on outages (outage_grace) since the start
   Exception last_exception;             // the last exception raised by any service
   std::uint64_t audio_gaps = 0, audio_dropped_chunks = 0, windows = 0, filter_steps = 0;
   std::uint64_t late_chunk_waits = 0;  // filter runs that waited (bounded) for an overdue chunk
