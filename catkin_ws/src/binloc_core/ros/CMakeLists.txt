@@ -1,7 +1,7 @@
 # The ROS shell of the binloc component: the BinlocNodelet (nodelet_plugins.xml at the package
 # root) translating between ROS/LCM and binloc_component; no maths here.
 # Debian's nodelet uses the ROS 2 pluginlib headers (class_list_macros.hpp).
-add_library(binloc_component_nodelet binloc_nodelet.cpp port_messages.cpp)
+add_library(binloc_component_nodelet binloc_nodelet.cpp namespace_claim.cpp port_messages.cpp)
 target_include_directories(binloc_component_nodelet PRIVATE ${catkin_INCLUDE_DIRS} /usr/include/pluginlib
   /usr/include/class_loader)
 target_link_libraries(binloc_component_nodelet binloc_component binloc_io_params ${catkin_LIBRARIES} lcm)
@@ -20,7 +20,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(binloc_closed_loop_world binloc_render ${catkin_LIBRARIES})
   add_dependencies(binloc_closed_loop_world ${catkin_EXPORTED_TARGETS})
   set_target_properties(binloc_closed_loop_world PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/binloc_core)
-  foreach(t localize goals no_audio audio_gap no_tf neck_fault bad_numbers params_file outage_pause)
+  foreach(t localize goals no_audio audio_gap no_tf neck_fault bad_numbers params_file outage_pause edges)
     add_rostest(${ros_test_dir}/${t}.test DEPENDENCIES binloc_closed_loop_world binloc_component_nodelet)
   endforeach()
   add_rostest_gtest(test_lcm_mirror ${ros_test_dir}/lcm_mirror.test ${ros_test_dir}/test_lcm_mirror.cpp)

@@ -12,9 +12,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <pluginlib/class_list_macros.hpp>
+#include <sstream>
 
 #include "binloc/component/maths_pipeline.h"
 #include "binloc/io/pipeline_params.h"
+#include "namespace_claim.h"
 
 namespace binloc_core {
 
@@ -46,6 +48,7 @@ BinlocNodelet::~BinlocNodelet() {
   running_ = false;
   if (publisher_.joinable()) publisher_.join();
   if (component_) component_->stop();
+  if (claimed_) releaseNamespace(getNodeHandle(), getName());
 }
 
 void BinlocNodelet::onInit() {
@@ -78,14 +81,24 @@ void BinlocNodelet::onInit() {
   std::string strategy = params_file.empty() ? attributes.strategy : maths.control.strategy, error;
   pnh.param("strategy", strategy, strategy);
   for (const binloc::Param<Attributes>& p : Attributes::table().params()) {  // validated by the component
-    if (p.kind == binloc::ParamKind::kBoolean) {
-      bool value = p.get(attributes) != 0.0;
-      pnh.param(p.name, value, value);
-      p.set(attributes, value ? 1.0 : 0.0);
+    // roscpp's param() would keep the default without a word for a value of the wrong type.
+    XmlRpc::XmlRpcValue value;
+    if (!pnh.getParam(p.name, value)) continue;
+    const bool boolean = p.kind == binloc::ParamKind::kBoolean;
+    if (boolean && value.getType() == XmlRpc::XmlRpcValue::TypeBoolean) {
+      p.set(attributes, static_cast<bool>(value) ? 1.0 : 0.0);
+    } else if (!boolean && value.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      p.set(attributes, static_cast<double>(value));
+    } else if (!boolean && value.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      p.set(attributes, static_cast<int>(value));
     } else {
-      double value = p.get(attributes);
-      pnh.param(p.name, value, value);
-      p.set(attributes, value);
+      std::ostringstream got;
+      got << value;
+      NODELET_FATAL(
+          "binloc: not started: ~%s must be %s (got %s); fix its value in the launch file or the "
+          "parameter server",
+          p.name.c_str(), binloc::paramKindName(p.kind), got.str().c_str());
+      return;
     }
   }
   pnh.param("odom_frame", frames_.odom, frames_.odom);
@@ -105,6 +118,12 @@ void BinlocNodelet::onInit() {
   bool lcm_mirror = true;
   pnh.param("lcm", lcm_mirror, true);
 
+  const std::string claim_error = claimNamespace(nh, getName());
+  if (!claim_error.empty()) {
+    NODELET_FATAL("binloc: not started: %s", claim_error.c_str());
+    return;
+  }
+  claimed_ = true;
   try {
     if (!setStrategyName(attributes, strategy, error)) throw std::invalid_argument(error);
     maths.control.strategy = attributes.strategy;
@@ -192,13 +211,15 @@ void BinlocNodelet::audioCallback(const binloc_msgs::BinauralAudio::ConstPtr& ms
   const std::int64_t arrival = monotonicNowNs();
   const std::size_t frames = msg->channel_count ? msg->samples.size() / msg->channel_count : 0;
   if (msg->channel_count != 2 || msg->samples.size() % 2 != 0) {
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio has %u channels and %zu samples; the component needs 2 channels "
                            "(left, right) interleaved; chunk ignored",
                            msg->channel_count, msg->samples.size());
     return;
   }
-  if (std::abs(msg->sample_rate - sample_rate_) > 1e-6 * sample_rate_) {
+  if (!(std::abs(msg->sample_rate - sample_rate_) <= 1e-6 * sample_rate_)) {  // NaN too
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio at %.1f Hz but the component runs at %.1f Hz: set its sample_rate "
                            "parameter to the capture rate; chunk ignored",
@@ -206,11 +227,17 @@ void BinlocNodelet::audioCallback(const binloc_msgs::BinauralAudio::ConstPtr& ms
     return;
   }
   if (frames > AudioChunk::kMaxFrames) {
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio chunk of %zu frames exceeds the component's %zu; use shorter "
                            "chunks; chunk ignored",
                            frames, AudioChunk::kMaxFrames);
     return;
+  }
+  if (refused_chunks_ > 0) {
+    NODELET_INFO("binloc: audio accepted again (%u channels at %.1f Hz) after %llu refused chunks", msg->channel_count,
+                 msg->sample_rate, static_cast<unsigned long long>(refused_chunks_));
+    refused_chunks_ = 0;
   }
   AudioChunk* slot = component_->beginAudio();
   if (!slot) {

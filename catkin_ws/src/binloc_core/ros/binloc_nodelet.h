@@ -82,6 +82,8 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
   double last_pose_stamp_ = 0.0;
+  std::uint64_t refused_chunks_ = 0;  // audio chunks refused (format) since the last accepted one
+  bool claimed_ = false;              // this nodelet holds its namespace (namespace_claim.h)
 
   // goals (goal callbacks and the publisher thread; the mutex spans localize() and accept())
   std::mutex goals_mutex_;

@@ -14,6 +14,8 @@
 // wait_for_subscribers n: nothing is published until the audio has n subscribers (a test
 // then sees every chunk the component sees). tf_pause_after s, tf_pause_for d: no odom -> head
 // tf for the chunks that start in [s, s + d) (s <= 0: never), as when its broadcaster stalls.
+// bad_rate_after s / bad_channels_after s, for bad_format_for d: the chunks in [s, s + d) claim
+// 48 kHz / one channel (a publisher of the wrong format mid-run; s <= 0: never).
 #include <binloc_msgs/BinauralAudio.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -61,6 +63,9 @@ class World {
     pnh.param("wait_for_subscribers", wait_for_subscribers_, 0);
     pnh.param("tf_pause_after", tf_pause_after_, 0.0);
     pnh.param("tf_pause_for", tf_pause_for_, 0.0);
+    pnh.param("bad_rate_after", bad_rate_after_, 0.0);
+    pnh.param("bad_channels_after", bad_channels_after_, 0.0);
+    pnh.param("bad_format_for", bad_format_for_, 0.0);
     started_ = wait_for_subscribers_ <= 0;
     hrtf_ = std::make_unique<binloc::HrtfSet>(binloc::HrtfSet::load(hrtf_path, 1.0, rate_));
     binloc::RendererParams params;
@@ -129,8 +134,11 @@ class World {
       binloc_msgs::BinauralAudioPtr msg(new binloc_msgs::BinauralAudio);
       msg->header.stamp = t0;
       msg->header.frame_id = "head";
-      msg->sample_rate = rate_;
-      msg->channel_count = 2;
+      const auto within = [&](double after) {
+        return after > 0.0 && since_start >= after && since_start < after + bad_format_for_;
+      };
+      msg->sample_rate = within(bad_rate_after_) ? 48000.0 : rate_;
+      msg->channel_count = within(bad_channels_after_) ? 1 : 2;
       msg->channel_names = {"left", "right"};
       msg->first_sample_index = index_;
       msg->samples.resize(2 * static_cast<size_t>(chunk_));
@@ -170,6 +178,7 @@ class World {
   Eigen::Vector2d source_;
   double rate_ = 44100.0, stop_after_ = 0.0, stop_for_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0,
          tf_pause_for_ = 0.0;
+  double bad_rate_after_ = 0.0, bad_channels_after_ = 0.0, bad_format_for_ = 0.0;
   int chunk_ = 441, nan_every_ = 0, inf_every_ = 0, silence_every_ = 0, silence_chunks_ = 0;
   int wait_for_subscribers_ = 0;
   bool started_ = false;

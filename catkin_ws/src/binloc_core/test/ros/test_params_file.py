@@ -4,7 +4,6 @@ filter.max_hypotheses after the first update, and a static head reaches that man
 default keeps 64), and a file with a misspelt key refuses to start a second component loaded into the same
 manager, with one FATAL line naming the file and the key, while the first goes on publishing."""
 import subprocess
-import threading
 import unittest
 
 import actionlib
@@ -13,28 +12,16 @@ import rostest
 from binloc_msgs.msg import LocalizeAction, LocalizeGoal, Posterior
 from rosgraph_msgs.msg import Log
 
+from recorder import Recorder
+
 
 class ParamsFileTest(unittest.TestCase):
     def setUp(self):
-        self.lock = threading.Lock()
+        self.recorder = Recorder()
+        self.lock, self.keep, self.wait_for = self.recorder.lock, self.recorder.keep, self.recorder.wait_for
         self.posteriors, self.logs = [], []
         rospy.Subscriber('/binloc/posterior', Posterior, self.keep(self.posteriors))
         rospy.Subscriber('/rosout', Log, self.keep(self.logs))  # from the manager itself
-
-    def keep(self, into):
-        def callback(msg):
-            with self.lock:
-                into.append(msg)
-        return callback
-
-    def wait_for(self, condition, timeout, what):
-        end = rospy.Time.now() + rospy.Duration(timeout)
-        while not rospy.is_shutdown() and rospy.Time.now() < end:
-            with self.lock:
-                if condition():
-                    return
-            rospy.sleep(0.1)
-        self.fail('timed out waiting for ' + what)
 
     def test_file_applies_and_bad_key_is_refused(self):
         limit = rospy.get_param('~max_hypotheses')
