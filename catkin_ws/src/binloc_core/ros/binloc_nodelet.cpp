@@ -45,6 +45,7 @@ void copyStatus(const Status& from, diagnostic_updater::DiagnosticStatusWrapper&
 }  // namespace
 
 BinlocNodelet::~BinlocNodelet() {
+  writers_timer_.stop();
   running_ = false;
   if (publisher_.joinable()) publisher_.join();
   if (component_) component_->stop();
@@ -181,6 +182,15 @@ void BinlocNodelet::onInit() {
   diagnostics_->add("binloc: inputs", [this](Wrapper& s) { copyStatus(inputStatus(last_state_), s); });
   diagnostics_->add("binloc: latency", this, &BinlocNodelet::diagnoseLatency);
   diagnostics_->add("binloc: bad numbers", [this](Wrapper& s) { copyStatus(bad_numbers_.report(last_state_), s); });
+  diagnostics_->add("binloc: command writers", [this](Wrapper& s) {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (other_writers_.empty()) {
+      s.summary(diagnostic_msgs::DiagnosticStatus::OK, "no other writer of the command topics during a goal");
+    } else {
+      s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, other_writers_);
+    }
+  });
+  writers_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &BinlocNodelet::checkCommandWriters, this);
 
   // ---- tasks
   running_ = true;
@@ -401,6 +411,7 @@ void BinlocNodelet::publisherLoop() {
     while (component_->nextEvent(&event)) finishGoal(event);
     if (component_->statePort().fetch()) {
       last_state_ = component_->statePort().front();
+      running_instance_ = last_state_.activity_instance;
       toMsg(last_state_, state);
       state_pub_.publish(state);
       timing_.stateRead(last_state_);
@@ -514,6 +525,29 @@ void BinlocNodelet::finishGoal(const ActivityEvent& event) {
 }
 
 // ------------------------------------------------------------------- diagnostics
+
+void BinlocNodelet::checkCommandWriters(const ros::WallTimerEvent&) {
+  // ROS 1 lets any node publish on any topic: two writers of a command topic fight over the
+  // robot, a configuration error to report while our goal commands it (idle, a teleop may).
+  std::string report;
+  const std::uint32_t instance = running_instance_;
+  if (instance != 0) {
+    for (const std::string& topic : {cmd_vel_pub_.getTopic(), neck_pub_.getTopic()}) {
+      std::string others;
+      for (const std::string& node : publishersOf(topic))
+        if (node != ros::this_node::getName()) others += (others.empty() ? "" : ", ") + node;
+      if (!others.empty())
+        report += (report.empty() ? "" : "; ") + others + " also publish(es) " + topic + " while goal " +
+                  std::to_string(instance) + " runs";
+    }
+  }
+  if (!report.empty()) {
+    report += ": two writers of a command topic is a configuration error; stop or remap the other";
+    NODELET_ERROR_THROTTLE(10.0, "binloc: %s", report.c_str());
+  }
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  other_writers_ = report;
+}
 
 void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const PublishTiming::Latency posterior = timing_.posteriorLatency();

@@ -67,6 +67,7 @@ class BinlocNodelet : public nodelet::Nodelet {
 
   // diagnostics (the others are the component's policy, diagnostics.h)
   void diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void checkCommandWriters(const ros::WallTimerEvent&);
 
   std::unique_ptr<binloc::component::Component> component_;
   Frames frames_;
@@ -81,6 +82,11 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  // Other writers of /cmd_vel and neck/command while a goal runs (checkCommandWriters, 1 Hz).
+  ros::WallTimer writers_timer_;
+  std::atomic<std::uint32_t> running_instance_{0};
+  std::mutex writers_mutex_;
+  std::string other_writers_;
   double last_pose_stamp_ = 0.0;
   std::uint64_t refused_chunks_ = 0;  // audio chunks refused (format) since the last accepted one
   bool claimed_ = false;              // this nodelet holds its namespace (namespace_claim.h)

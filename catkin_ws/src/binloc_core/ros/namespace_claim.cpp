@@ -8,8 +8,8 @@ namespace binloc_core {
 
 namespace {
 const char* kClaim = "binloc_component";
+}  // namespace
 
-// The nodes publishing `topic`, from the master.
 std::vector<std::string> publishersOf(const std::string& topic) {
   XmlRpc::XmlRpcValue request, response, payload;
   request[0] = ros::this_node::getName();
@@ -22,7 +22,6 @@ std::vector<std::string> publishersOf(const std::string& topic) {
   }
   return out;
 }
-}  // namespace
 
 std::string claimNamespace(ros::NodeHandle& nh, const std::string& me) {
   std::string holder;

@@ -7,9 +7,13 @@
 #include <ros/ros.h>
 
 #include <string>
+#include <vector>
 
 namespace binloc_core {
 
+/// The nodes publishing the resolved `topic`, as the master knows them (empty when it cannot be
+/// asked).
+std::vector<std::string> publishersOf(const std::string& topic);
 /// Claims `nh`'s namespace for the nodelet `me`; "" when claimed, else a line naming the holder
 /// and the remedy.
 std::string claimNamespace(ros::NodeHandle& nh, const std::string& me);

@@ -6,7 +6,9 @@ by name (a negative threshold is a valid differential entropy: accepted); audio 
 rate, then the wrong channel count, for 1 s each is refused with one ERROR each and accepted again
 with one INFO each, the goal pausing meanwhile; a second component in the same namespace (its own
 manager) refuses to start naming the first; a component given a parameter of the wrong type
-refuses to start naming it. The first goal stays active throughout and the filter goes on."""
+refuses to start naming it; a second publisher of /cmd_vel while the goal runs is reported
+(ERROR, diagnostics) and the report clears when it stops. The first goal stays active throughout and the filter goes on."""
+import signal
 import subprocess
 import unittest
 
@@ -16,11 +18,22 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from binloc_msgs.msg import ComponentState, LocalizeAction, LocalizeGoal
 from binloc_msgs.srv import SetParam
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
 from rosgraph_msgs.msg import Log
 
 from recorder import Recorder
 
 NODELET = '/usr/lib/nodelet/nodelet'
+
+
+def stop(process):
+    """Ends a ROS process we started as Ctrl-C would (rostopic pub ignores SIGTERM for long)."""
+    process.send_signal(signal.SIGINT)
+    try:
+        process.wait(10)
+    except subprocess.TimeoutExpired:
+        process.kill()
+        process.wait(10)
 
 
 class EdgesTest(unittest.TestCase):
@@ -30,8 +43,14 @@ class EdgesTest(unittest.TestCase):
         self.logs, self.states = [], []
         rospy.Subscriber('/rosout', Log, self.keep(self.logs))
         rospy.Subscriber('/binloc/state', ComponentState, self.keep(self.states))
+        self.diagnostics = []
+        rospy.Subscriber('/diagnostics', DiagnosticArray, self.keep(self.diagnostics))
         rospy.wait_for_service('/binloc/set_param', 30)
         self.set_param = rospy.ServiceProxy('/binloc/set_param', SetParam)
+
+    def writers(self):
+        with self.lock:
+            return [s for d in self.diagnostics for s in d.status if s.name.endswith('binloc: command writers')]
 
     def messages(self, level, words):
         with self.lock:
@@ -91,6 +110,21 @@ class EdgesTest(unittest.TestCase):
             steps = self.states[-1].filter_steps
         self.wait_for(lambda: self.states[-1].filter_steps >= steps + 20, 5, 'the filter to go on')
 
+        # A second writer of /cmd_vel while the goal runs: reported (ERROR, diagnostics), cleared when it stops.
+        intruder = subprocess.Popen(['rostopic', 'pub', '-r', '5', '/cmd_vel', 'geometry_msgs/Twist', '{}',
+                                     '__name:=intruder'])
+        try:
+            self.wait_for(lambda: self.writers() and self.writers()[-1].level == DiagnosticStatus.ERROR, 15,
+                          'the second /cmd_vel writer reported')
+        finally:
+            stop(intruder)
+        report = [w.message for w in self.writers() if w.level == DiagnosticStatus.ERROR][0]
+        self.assertIn('/intruder also publish(es) /cmd_vel while goal', report)
+        self.assertIn('configuration error', report)
+        self.assertEqual(len(self.messages(Log.ERROR, ['/intruder also publish(es) /cmd_vel'])), 1)
+        self.assertEqual(running.get_state(), GoalStatus.ACTIVE, 'reported, not stopped')
+        self.wait_for(lambda: self.writers()[-1].level == DiagnosticStatus.OK, 15, 'the report to clear')
+
         # A second component in the same namespace, in a manager of its own.
         manager = self.load('manager', '__name:=manager2', '__ns:=/binloc')
         second = self.load('load', 'binloc_core/BinlocNodelet', '/binloc/manager2', '__name:=binloc2',
@@ -102,8 +136,7 @@ class EdgesTest(unittest.TestCase):
             self.wait_for(lambda: len(self.messages(Log.FATAL, ['not started'])) >= 2, 30, 'two FATAL refusals')
         finally:
             for p in (second, typed, manager):
-                p.terminate()
-                p.wait(10)
+                stop(p)
         owner = self.messages(Log.FATAL, ['namespace /binloc already has /binloc/binloc'])
         self.assertEqual(len(owner), 1, self.messages(Log.FATAL, []))
         self.assertIn('node /binloc/manager publishes /binloc/state', owner[0])
