@@ -23,19 +23,22 @@
   <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of the capture and CAN threads (0: normal)"/>
 
   <group ns="binloc">
-    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true"/>
-    <node pkg="nodelet" type="nodelet" name="audio" args="load binloc_drivers/AudioCaptureNodelet manager" output="screen">
+    <!-- respawn: a killed manager (or a loader that lost its bond with it) comes back with the
+         parameters of this file; the drive has stopped meanwhile on the missing heartbeat and
+         command watchdog (rostest system_respawn) -->
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" respawn="true" respawn_delay="1"/>
+    <node pkg="nodelet" type="nodelet" name="audio" args="load binloc_drivers/AudioCaptureNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="device" value="$(arg audio_device)"/>
       <param name="sample_rate" value="$(arg sample_rate)"/>
       <param name="format" value="$(arg audio_format)"/>
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="neck" args="load binloc_drivers/CanNeckNodelet manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="neck" args="load binloc_drivers/CanNeckNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="bus_url" value="socketcan:$(arg can)"/>
       <param name="node_id" value="$(arg neck_node_id)"/>
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
-    <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="strategy" value="$(arg strategy)"/>
       <param name="params" value="$(arg params)"/>
       <param name="sample_rate" value="$(arg sample_rate)"/>

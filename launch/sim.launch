@@ -55,24 +55,27 @@
 
   <!-- the robot: the graph of robot.launch, in one manager (zero-copy audio) -->
   <group ns="binloc">
-    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" required="true">
+    <!-- respawn: a killed manager (or a loader that lost its bond with it) comes back with the
+         parameters of this file; the drive has stopped meanwhile on the missing heartbeat and
+         command watchdog (rostest system_respawn) -->
+    <node pkg="nodelet" type="nodelet" name="manager" args="manager" output="screen" respawn="true" respawn_delay="1">
       <env name="ALSA_CONFIG_PATH" value="$(env BINLOC_ALSA_CONFIG_PATH)"/>
     </node>
     <!-- the robot's audio capture, on the fake card instead of the KEMAR's sound card -->
-    <node pkg="nodelet" type="nodelet" name="audio" args="load binloc_drivers/AudioCaptureNodelet manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="audio" args="load binloc_drivers/AudioCaptureNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="device" value="binloc_fake:SHM=$(arg shm)"/>
       <param name="reopen_backoff_max" value="0.5"/>
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
     <!-- the robot's CAN neck driver, on the simulated bus instead of can0 -->
-    <node pkg="nodelet" type="nodelet" name="neck" args="load binloc_drivers/CanNeckNodelet manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="neck" args="load binloc_drivers/CanNeckNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="bus_url" value="sim:$(arg can_socket)"/>
       <param name="node_id" value="1"/>
       <param name="sync_period" value="$(arg neck_sync_period)"/>
       <param name="realtime_priority" value="$(arg realtime_priority)"/>
     </node>
     <!-- the component -->
-    <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen">
+    <node pkg="nodelet" type="nodelet" name="binloc" args="load binloc_core/BinlocNodelet manager" output="screen" respawn="true" respawn_delay="1">
       <param name="strategy" value="$(arg strategy)"/>
       <param name="params" value="$(arg params)"/>
     </node>

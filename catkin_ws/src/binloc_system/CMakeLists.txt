@@ -30,7 +30,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_nosetests(test/test_bag_migration.py)
   catkin_add_nosetests(test/test_network_exposure.py)
   catkin_add_nosetests(test/test_binloc_replay_bag.py DEPENDENCIES binloc_replay_cli)
-  foreach(t closed_loop robot_launch bag_static bag_rotation bag_info_gradient rviz_inspect)
+  foreach(t closed_loop robot_launch bag_static bag_rotation bag_info_gradient rviz_inspect respawn)
     catkin_run_tests_target("rostest" system_${t}.test "rostest-system_${t}.xml"
       COMMAND "${PYTHON_EXECUTABLE} /usr/bin/rostest --pkgdir=${PROJECT_SOURCE_DIR} --package=${PROJECT_NAME} \
 --results-filename system_${t}.xml --results-base-dir \"${CATKIN_TEST_RESULTS_DIR}\" ${system_test_dir}/${t}.test"
