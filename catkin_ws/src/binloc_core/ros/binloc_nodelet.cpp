@@ -12,9 +12,11 @@
 #include <cstdlib>
 #include <cstring>
 #include <pluginlib/class_list_macros.hpp>
+#include <sstream>
 
 #include "binloc/component/maths_pipeline.h"
 #include "binloc/io/pipeline_params.h"
+#include "namespace_claim.h"
 
 namespace binloc_core {
 
@@ -43,9 +45,11 @@ void copyStatus(const Status& from, diagnostic_updater::DiagnosticStatusWrapper&
 }  // namespace
 
 BinlocNodelet::~BinlocNodelet() {
+  writers_timer_.stop();
   running_ = false;
   if (publisher_.joinable()) publisher_.join();
   if (component_) component_->stop();
+  if (claimed_) releaseNamespace(getNodeHandle(), getName());
 }
 
 void BinlocNodelet::onInit() {
@@ -78,14 +82,24 @@ void BinlocNodelet::onInit() {
   std::string strategy = params_file.empty() ? attributes.strategy : maths.control.strategy, error;
   pnh.param("strategy", strategy, strategy);
   for (const binloc::Param<Attributes>& p : Attributes::table().params()) {  // validated by the component
-    if (p.kind == binloc::ParamKind::kBoolean) {
-      bool value = p.get(attributes) != 0.0;
-      pnh.param(p.name, value, value);
-      p.set(attributes, value ? 1.0 : 0.0);
+    // roscpp's param() would keep the default without a word for a value of the wrong type.
+    XmlRpc::XmlRpcValue value;
+    if (!pnh.getParam(p.name, value)) continue;
+    const bool boolean = p.kind == binloc::ParamKind::kBoolean;
+    if (boolean && value.getType() == XmlRpc::XmlRpcValue::TypeBoolean) {
+      p.set(attributes, static_cast<bool>(value) ? 1.0 : 0.0);
+    } else if (!boolean && value.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+      p.set(attributes, static_cast<double>(value));
+    } else if (!boolean && value.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+      p.set(attributes, static_cast<int>(value));
     } else {
-      double value = p.get(attributes);
-      pnh.param(p.name, value, value);
-      p.set(attributes, value);
+      std::ostringstream got;
+      got << value;
+      NODELET_FATAL(
+          "binloc: not started: ~%s must be %s (got %s); fix its value in the launch file or the "
+          "parameter server",
+          p.name.c_str(), binloc::paramKindName(p.kind), got.str().c_str());
+      return;
     }
   }
   pnh.param("odom_frame", frames_.odom, frames_.odom);
@@ -105,6 +119,12 @@ void BinlocNodelet::onInit() {
   bool lcm_mirror = true;
   pnh.param("lcm", lcm_mirror, true);
 
+  const std::string claim_error = claimNamespace(nh, getName());
+  if (!claim_error.empty()) {
+    NODELET_FATAL("binloc: not started: %s", claim_error.c_str());
+    return;
+  }
+  claimed_ = true;
   try {
     if (!setStrategyName(attributes, strategy, &error)) throw std::invalid_argument(error);
     maths.control.strategy = attributes.strategy;
@@ -162,6 +182,15 @@ void BinlocNodelet::onInit() {
   diagnostics_->add("binloc: inputs", [this](Wrapper& s) { copyStatus(inputStatus(last_state_), s); });
   diagnostics_->add("binloc: latency", this, &BinlocNodelet::diagnoseLatency);
   diagnostics_->add("binloc: bad numbers", [this](Wrapper& s) { copyStatus(bad_numbers_.report(last_state_), s); });
+  diagnostics_->add("binloc: command writers", [this](Wrapper& s) {
+    std::lock_guard<std::mutex> lock(writers_mutex_);
+    if (other_writers_.empty()) {
+      s.summary(diagnostic_msgs::DiagnosticStatus::OK, "no other writer of the command topics during a goal");
+    } else {
+      s.summary(diagnostic_msgs::DiagnosticStatus::ERROR, other_writers_);
+    }
+  });
+  writers_timer_ = nh.createWallTimer(ros::WallDuration(1.0), &BinlocNodelet::checkCommandWriters, this);
 
   // ---- tasks
   running_ = true;
@@ -192,13 +221,15 @@ void BinlocNodelet::audioCallback(const binloc_msgs::BinauralAudio::ConstPtr& ms
   const std::int64_t arrival = monotonicNowNs();
   const std::size_t frames = msg->channel_count ? msg->samples.size() / msg->channel_count : 0;
   if (msg->channel_count != 2 || msg->samples.size() % 2 != 0) {
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio has %u channels and %zu samples; the component needs 2 channels "
                            "(left, right) interleaved; chunk ignored",
                            msg->channel_count, msg->samples.size());
     return;
   }
-  if (std::abs(msg->sample_rate - sample_rate_) > 1e-6 * sample_rate_) {
+  if (!(std::abs(msg->sample_rate - sample_rate_) <= 1e-6 * sample_rate_)) {  // NaN too
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio at %.1f Hz but the component runs at %.1f Hz: set its sample_rate "
                            "parameter to the capture rate; chunk ignored",
@@ -206,11 +237,17 @@ void BinlocNodelet::audioCallback(const binloc_msgs::BinauralAudio::ConstPtr& ms
     return;
   }
   if (frames > AudioChunk::kMaxFrames) {
+    ++refused_chunks_;
     NODELET_ERROR_THROTTLE(5.0,
                            "binloc: audio chunk of %zu frames exceeds the component's %zu; use shorter "
                            "chunks; chunk ignored",
                            frames, AudioChunk::kMaxFrames);
     return;
+  }
+  if (refused_chunks_ > 0) {
+    NODELET_INFO("binloc: audio accepted again (%u channels at %.1f Hz) after %llu refused chunks", msg->channel_count,
+                 msg->sample_rate, static_cast<unsigned long long>(refused_chunks_));
+    refused_chunks_ = 0;
   }
   AudioChunk* slot = component_->beginAudio();
   if (!slot) {
@@ -374,9 +411,11 @@ void BinlocNodelet::publisherLoop() {
     while (component_->nextEvent(&event)) finishGoal(event);
     if (component_->statePort().fetch()) {
       last_state_ = component_->statePort().front();
+      running_instance_ = last_state_.activity_instance;
       toMsg(last_state_, &state);
       state_pub_.publish(state);
       timing_.stateRead(last_state_);
+      if (last_state_.paused_on) publishFeedback();  // no posterior comes while the audio or tf is out
     }
     diagnostics_->update();
   }
@@ -417,14 +456,17 @@ void BinlocNodelet::publishPosterior(const PosteriorPort& port) {
     tf_broadcaster_->sendTransform(t);
   }
 
-  // Feedback to the goal that runs now.
+  feedback_.entropy = goalEntropy(port);
+  feedback_.estimate = *msg;
+  publishFeedback();
+}
+
+void BinlocNodelet::publishFeedback() {
+  // To the goal that runs now: the newest estimate, and the outage it is paused on.
+  feedback_.paused_on = last_state_.paused_on.name();
+  feedback_.paused_for = last_state_.paused_for;
   std::lock_guard<std::mutex> lock(goals_mutex_);
-  if (Server::GoalHandle* running = goals_.find(last_state_.activity_instance)) {
-    binloc_msgs::LocalizeFeedback feedback;
-    feedback.entropy = goalEntropy(port);
-    feedback.estimate = *msg;
-    running->publishFeedback(feedback);
-  }
+  if (Server::GoalHandle* running = goals_.find(last_state_.activity_instance)) running->publishFeedback(feedback_);
 }
 
 void BinlocNodelet::publishCommand(const CommandPort& port) {
@@ -483,6 +525,29 @@ void BinlocNodelet::finishGoal(const ActivityEvent& event) {
 }
 
 // ------------------------------------------------------------------- diagnostics
+
+void BinlocNodelet::checkCommandWriters(const ros::WallTimerEvent&) {
+  // ROS 1 lets any node publish on any topic: two writers of a command topic fight over the
+  // robot, a configuration error to report while our goal commands it (idle, a teleop may).
+  std::string report;
+  const std::uint32_t instance = running_instance_;
+  if (instance != 0) {
+    for (const std::string& topic : {cmd_vel_pub_.getTopic(), neck_pub_.getTopic()}) {
+      std::string others;
+      for (const std::string& node : publishersOf(topic))
+        if (node != ros::this_node::getName()) others += (others.empty() ? "" : ", ") + node;
+      if (!others.empty())
+        report += (report.empty() ? "" : "; ") + others + " also publish(es) " + topic + " while goal " +
+                  std::to_string(instance) + " runs";
+    }
+  }
+  if (!report.empty()) {
+    report += ": two writers of a command topic is a configuration error; stop or remap the other";
+    NODELET_ERROR_THROTTLE(10.0, "binloc: %s", report.c_str());
+  }
+  std::lock_guard<std::mutex> lock(writers_mutex_);
+  other_writers_ = report;
+}
 
 void BinlocNodelet::diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status) {
   const PublishTiming::Latency posterior = timing_.posteriorLatency();
