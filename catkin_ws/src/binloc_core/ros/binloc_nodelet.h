@@ -62,10 +62,12 @@ class BinlocNodelet : public nodelet::Nodelet {
   void publishPosterior(const binloc::component::PosteriorPort& port);
   void publishCommand(const binloc::component::CommandPort& port);
   void finishGoal(const binloc::component::ActivityEvent& event);
+  void publishFeedback();
   void publishNeckLcm();
 
   // diagnostics (the others are the component's policy, diagnostics.h)
   void diagnoseLatency(diagnostic_updater::DiagnosticStatusWrapper& status);
+  void checkCommandWriters(const ros::WallTimerEvent&);
 
   std::unique_ptr<binloc::component::Component> component_;
   Frames frames_;
@@ -80,11 +82,19 @@ class BinlocNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_broadcaster_;
   std::unique_ptr<diagnostic_updater::Updater> diagnostics_;
+  // Other writers of /cmd_vel and neck/command while a goal runs (checkCommandWriters, 1 Hz).
+  ros::WallTimer writers_timer_;
+  std::atomic<std::uint32_t> running_instance_{0};
+  std::mutex writers_mutex_;
+  std::string other_writers_;
   double last_pose_stamp_ = 0.0;
+  std::uint64_t refused_chunks_ = 0;  // audio chunks refused (format) since the last accepted one
+  bool claimed_ = false;              // this nodelet holds its namespace (namespace_claim.h)
 
   // goals (goal callbacks and the publisher thread; the mutex spans localize() and accept())
   std::mutex goals_mutex_;
   binloc::component::GoalBook<Server::GoalHandle> goals_;
+  binloc_msgs::LocalizeFeedback feedback_;  // publisher thread
 
   // joint input (joint_states of the head's joints, controller.joints, and the drive's diagnostics)
   std::vector<std::string> joint_names_;

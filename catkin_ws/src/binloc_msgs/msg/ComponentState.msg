@@ -9,6 +9,7 @@ string strategy
 uint64 windows                 # stage-1 windows analysed
 uint64 filter_steps
 uint64 audio_gaps              # lost-samples events detected in the audio stream
+uint64 activity_pauses         # Localize pauses on short outages (outage_grace) since the start
 uint64 audio_dropped_chunks    # chunks refused because every slot was in flight
 uint64 late_chunk_waits        # filter runs that waited (at most late_chunk_grace) for an overdue chunk
 float64 audio_age              # s since the newest audio chunk arrived; -1 before the first
@@ -27,6 +28,8 @@ uint64 filter_failed_downdates     # hypothesis updates whose covariance downdat
 uint64 filter_dropped_hypotheses   # hypotheses that became non-finite or singular: removed
 uint64 filter_skipped_updates      # updates that changed nothing (no usable component or pair)
 uint64 filter_resets               # the faults emptied the mixture: the filter started over
+uint64 filter_outlier_windows      # active windows no hypothesis explains: not assimilated
+uint64 filter_reinitialisations    # restarts on consistent outlier windows (a source elsewhere)
 bool head_pose_known           # odom -> head was known at the last window's time
 bool neck_fault
 bool sched_fifo                # the task thread runs under SCHED_FIFO

@@ -17,7 +17,7 @@ AudioAccumulator::AudioAccumulator(double sample_rate, std::size_t window_frames
 
 void AudioAccumulator::clear() {
   streaming_ = false;
-  start_index_ = end_index_ = taken_end_index_ = nonfinite_end_ = 0;
+  start_index_ = end_index_ = taken_end_index_ = 0;
 }
 
 bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
@@ -47,7 +47,6 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
   if (!streaming_) {
     streaming_ = true;
     start_index_ = taken_end_index_ = end_index_ = chunk.first_sample_index;
-    nonfinite_end_ = 0;  // the indices may restart lower: forget the old stream's marks
   }
   xruns_ = chunk.xrun_count;
   ref_stamp_ = chunk.stamp;
@@ -62,10 +61,7 @@ bool AudioAccumulator::ingest(const AudioChunk& chunk, Exception& gap) {
     history_[2 * slot + 1] = right;
     clipped += (isClipped(left) ? 1u : 0u) + (isClipped(right) ? 1u : 0u);
     const int bad = (std::isfinite(left) ? 0 : 1) + (std::isfinite(right) ? 0 : 1);
-    if (bad > 0) {
-      nonfinite += static_cast<std::uint64_t>(bad);
-      nonfinite_end_ = end_index_ + f + 1;
-    }
+    nonfinite += static_cast<std::uint64_t>(bad);
   }
   if (nonfinite > 0) {
     ++nonfinite_chunks_;
@@ -92,7 +88,6 @@ double AudioAccumulator::takeWindow(float* out) {
     out[2 * f + 1] = history_[2 * slot + 1];
   }
   taken_end_index_ = end_index_;
-  last_window_nonfinite_ = nonfinite_end_ > first;
   const double centre = static_cast<double>(first) + 0.5 * static_cast<double>(window_frames_);
   return ref_stamp_ + (centre - static_cast<double>(ref_index_)) / sample_rate_;
 }

@@ -74,25 +74,25 @@ void Component::setJoints(const JointArray& joints, bool fault, const char* deta
 
 bool Component::queue(const Request& request) { return requests_.tryPush(request); }
 
-std::uint32_t Component::localize(const LocalizeGoal& goal, std::string& error) {
+std::uint32_t Component::localize(const LocalizeGoal& goal, std::string* error) {
   std::lock_guard<std::mutex> lock(producers_);
   Attributes with_goal = accepted_;
   if (goal.strategy[0] != '\0') copyName(with_goal.strategy, goal.strategy);  // it becomes the current one
-  error = validate(with_goal, strategies_);
-  if (error.empty() && !std::isfinite(goal.entropy_threshold)) {
-    error = "e_bad_param: entropy_threshold must be a finite number of nats (got " +
-            std::to_string(goal.entropy_threshold) + ")";
+  *error = validate(with_goal, strategies_);
+  if (error->empty() && !std::isfinite(goal.entropy_threshold)) {
+    *error = "e_bad_param: entropy_threshold must be a finite number of nats (got " +
+             std::to_string(goal.entropy_threshold) + ")";
   }
-  if (error.empty() && !(goal.timeout >= 0.0 && std::isfinite(goal.timeout))) {
-    error = "e_bad_param: timeout must be >= 0 s, 0 for none (got " + std::to_string(goal.timeout) + ")";
+  if (error->empty() && !(goal.timeout >= 0.0 && std::isfinite(goal.timeout))) {
+    *error = "e_bad_param: timeout must be >= 0 s, 0 for none (got " + std::to_string(goal.timeout) + ")";
   }
-  if (!error.empty()) return 0;
+  if (!error->empty()) return 0;
   Request r;
   r.kind = Request::Kind::kLocalize;
   r.instance = next_instance_++;
   r.goal = goal;
   if (!queue(r)) {
-    error = "the component's request queue is full; retry";
+    *error = "the component's request queue is full; retry";
     return 0;
   }
   copyName(accepted_.strategy, with_goal.strategy);
@@ -212,11 +212,10 @@ void Component::runFilterStep(std::int64_t release_ns) {
   ++windows_;
 
   LikelihoodPort& lik = likelihood_.back();
-  pipeline_->estimate(window_.data(), lik);
+  pipeline_->estimate(window_.data(), &lik);
   // Stage 1 refuses a window of bad numbers, clipping or digital silence: it then carries no direction,
   // and the filter below only predicts.
-  if (!lik.valid)
-    ++(audio_.lastWindowNonFinite() ? nonfinite_windows_ : lik.clipped ? clipped_windows_ : silent_windows_);
+  refused_windows_.count(lik.refusal);
   lik.header.seq = windows_;
   lik.header.stamp = t;
   lik.header.audio_arrival_ns = newest_arrival_ns_;
@@ -224,7 +223,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
   likelihood_.publish();
 
   Pose2 head;
-  head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, head);
+  head_pose_known_ = poses_.at(t, attrs_.tf_tolerance, &head);
   if (!head_pose_known_) {
     ++tf_misses_;
     last_tf_miss_.raise(ExceptionCode::kNoTf, "no odom -> head pose within %.3f s of the window at t = %.3f s",
@@ -233,7 +232,7 @@ void Component::runFilterStep(std::int64_t release_ns) {
     return;
   }
   PosteriorPort& post = posterior_.back();
-  pipeline_->filter(t, head, post);
+  pipeline_->filter(t, head, &post);
   post.head_in_odom = head;
   filter_health_ = post.filter_health;
   if (!allFinite(post)) {
@@ -323,6 +322,7 @@ CodelState Component::startCodel() {
   goal_gaps_ = audio_.gaps();
   goal_tf_misses_ = tf_misses_;
   goal_threshold_ = goal_.entropy_threshold;
+  pause_.clear();
   if (goal_.strategy[0] != '\0' && std::strcmp(goal_.strategy, attrs_.strategy) != 0) {
     copyName(attrs_.strategy, goal_.strategy);
     pipeline_->selectStrategy(attrs_.strategy);
@@ -331,20 +331,32 @@ CodelState Component::startCodel() {
   return CodelState::kExec;
 }
 
-CodelState Component::execCodel() {
-  const std::int64_t now = options_.clock();
+// The inputs' outage now (code none: nominal). A gap or a tf miss is an event: it is taken
+// once, so the pause it starts ends at the next step without a new one.
+Exception Component::outage(std::int64_t now_ns) {
   Exception e;
   const std::int64_t audio_ref = std::max(last_audio_ns_, goal_start_ns_);
   if (neck_.fault) {
     e.raise(ExceptionCode::kNeckFault, "neck drive fault: %s", neck_.detail);
-  } else if (seconds(now - audio_ref) > attrs_.no_audio_timeout) {
-    e.raise(ExceptionCode::kNoAudio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now - audio_ref),
+  } else if (seconds(now_ns - audio_ref) > attrs_.no_audio_timeout) {
+    e.raise(ExceptionCode::kNoAudio, "no audio chunk for %.3f s (limit %.3f s)", seconds(now_ns - audio_ref),
             attrs_.no_audio_timeout);
   } else if (audio_.gaps() != goal_gaps_) {
     e = last_gap_;
   } else if (tf_misses_ != goal_tf_misses_) {
     e = last_tf_miss_;
-  } else if (goal_.timeout > 0.0 && seconds(now - goal_start_ns_) > goal_.timeout) {
+  }
+  goal_gaps_ = audio_.gaps();
+  goal_tf_misses_ = tf_misses_;
+  return e;
+}
+
+CodelState Component::execCodel() {
+  const std::int64_t now = options_.clock();
+  const bool was_paused = pause_.paused();
+  Exception e;
+  const OutagePause::Verdict verdict = pause_.step(outage(now), now, attrs_.outage_grace, &e);
+  if (!e && goal_.timeout > 0.0 && seconds(now - goal_start_ns_) > goal_.timeout) {  // paused or not
     e.raise(ExceptionCode::kTimeout, "entropy still above %.3f nats after the goal's %.1f s", goal_threshold_,
             goal_.timeout);
   }
@@ -357,8 +369,15 @@ CodelState Component::execCodel() {
     localize_.succeed();
     return CodelState::kStop;
   }
+  if (verdict == OutagePause::Verdict::kPause) {
+    // The drives hold still (fresh zero commands, not their watchdog) while the inputs are out;
+    // the controller starts again from rest when they return.
+    if (!was_paused) pipeline_->resetControl();
+    publishZeroCommand();
+    return CodelState::kExec;
+  }
   CommandPort& cmd = command_.back();
-  pipeline_->control(neck_.joints, cmd);
+  pipeline_->control(neck_.joints, &cmd);
   cmd.moving = true;
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = post.header.stamp;
@@ -371,6 +390,10 @@ CodelState Component::execCodel() {
 
 void Component::stopCodel() {
   pipeline_->resetControl();
+  publishZeroCommand();
+}
+
+void Component::publishZeroCommand() {
   CommandPort& cmd = command_.back();
   cmd.moving = false;
   cmd.base_vx = cmd.base_vy = cmd.base_wz = 0.0;
@@ -383,6 +406,7 @@ void Component::stopCodel() {
   cmd.header.seq = ++command_seq_;
   cmd.header.stamp = posterior_.lastPublished().header.stamp;
   cmd.header.audio_arrival_ns = 0;
+  cmd.header.release_ns = control_release_ns_;
   copyName(cmd.strategy, attrs_.strategy);
   command_.publish();
 }
@@ -398,6 +422,9 @@ void Component::cycleEnd(std::int64_t) {
   s.header.stamp = posterior_.lastPublished().header.stamp;
   s.codel = localize_.state();
   s.activity_instance = localize_.instance();
+  s.paused_on = pause_.cause();
+  s.paused_for = pause_.pausedFor(options_.clock());
+  s.pauses = pause_.pauses();
   s.last_exception = last_exception_;
   s.audio_gaps = audio_.gaps();
   s.audio_dropped_chunks = audio_dropped_.load(std::memory_order_relaxed);
@@ -406,11 +433,11 @@ void Component::cycleEnd(std::int64_t) {
   s.late_chunk_waits = late_chunk_waits_;
   s.nonfinite_chunks = audio_.nonFiniteChunks();
   s.nonfinite_samples = audio_.nonFiniteSamples();
-  s.nonfinite_windows = nonfinite_windows_;
-  s.silent_windows = silent_windows_;
+  s.nonfinite_windows = refused_windows_.nonfinite;
+  s.silent_windows = refused_windows_.silent;
   s.clipped_chunks = audio_.clippedChunks();
   s.clipped_samples = audio_.clippedSamples();
-  s.clipped_windows = clipped_windows_;
+  s.clipped_windows = refused_windows_.clipped;
   s.nonfinite_inputs = nonfinite_inputs_;
   s.posterior_rejections = posterior_rejections_;
   s.filter = filter_health_;

@@ -18,6 +18,7 @@
 #include "binloc/io/resample.h"
 #include "binloc/io/wav.h"
 #include "binloc/likelihood/clipping.h"
+#include "../hrtf/edited_sofa.h"
 #include "recording.h"
 
 using namespace binloc;
@@ -169,6 +170,30 @@ TEST(ReplayCli, RefusesAMostlyClippedRecordingAndSaysSo) {
     for (size_t f = 1; f < row.size(); ++f) EXPECT_TRUE(row[f].empty()) << "t = " << row[0];
 }
 
+// Another head's SOFA file through --hrtf: no horizontal ring (the KEMAR's moved to the pole:
+// the tool blends it from the rings at +-10 deg), measured at 1 m, at 44.1 kHz for a 48 kHz
+// recording. The replay runs and ends within 3 deg of the source, as with the file itself.
+TEST(ReplayCli, AnotherHeadsSofaFileWorksEndToEnd) {
+  const std::string sofa = kDir + "replay_other_head.sofa", out = kDir + "replay_est_other_head.csv";
+  if (!binloc::testing::editedKemar(sofa,
+                                    "p = f['SourcePosition']; a = p[:]; a[abs(a[:, 1]) < 0.1, 1] = 90; "
+                                    "a[:, 2] = 1.0; p[...] = a"))
+    GTEST_SKIP() << "no h5py";
+  const Result r =
+      replay("--wav " + files().wav + " --trajectory " + files().trajectory + " --out " + out + " --hrtf " + sofa);
+  std::remove(sofa.c_str());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(out);
+  std::string line, last;
+  while (std::getline(in, line)) last = line;
+  std::vector<double> v;
+  std::stringstream s(last);
+  std::string field;
+  while (std::getline(s, field, ',')) v.push_back(std::stod(field));
+  ASSERT_EQ(v.size(), 10u) << last;
+  EXPECT_LT(std::abs(angleDiff(std::atan2(v[9], v[8]), std::atan2(kSource.y(), kSource.x()))), deg2rad(3.0));
+}
+
 TEST(ReplayCli, EmptyFieldsBeforeInitialisation) {
   // The first half second digitally silent: no estimate yet, so the rows hold the time only.
   AudioBuffer audio = readWav(files().wav);
@@ -204,7 +229,8 @@ TEST(ReplayCli, SkipsBadNumbersAndSaysSo) {
             "binloc_replay: 60 windows; refused 3 with NaN/Inf samples, 0 clipped, 3 silent; 0 clipped samples (0 %); "
             "filter health: "
             "invalid_likelihood_points 0, rejected_components 0, rejected_motions 0, failed_innovations 0, "
-            "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0\n");
+            "failed_downdates 0, dropped_hypotheses 0, skipped_updates 0, resets 0; outlier_windows 0, "
+            "reinitialisations 0\n");
   std::ifstream in(out);
   std::string line;
   std::getline(in, line);

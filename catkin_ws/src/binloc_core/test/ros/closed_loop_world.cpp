@@ -6,13 +6,16 @@
 // sample), the exact odom -> head tf at the end of the chunk and the neck's joint state.
 // Parameters (private): source_x, source_y (m, odom), sample_rate (44100), chunk_frames (441),
 // snr_db (20), seed (1), audio (true: false publishes tf only), stop_audio_after (s, <= 0:
-// never), hrtf (SOFA path). Fault injection into the audio of chunk number k (0: never):
+// never) for stop_audio_for (s, <= 0: for good; the sample indices run on, as when a card
+// stalls), hrtf (SOFA path). Fault injection into the audio of chunk number k (0: never):
 // nan_every_chunks n (one NaN sample when k % n == n - 1), inf_every_chunks n (+Inf and -Inf
 // when k % n == n / 2), silence_every_chunks n with silence_chunks m (all zeros when
 // k % n < m; silence wins over NaN and Inf), all only before faults_until s (<= 0: always);
 // wait_for_subscribers n: nothing is published until the audio has n subscribers (a test
 // then sees every chunk the component sees). tf_pause_after s, tf_pause_for d: no odom -> head
 // tf for the chunks that start in [s, s + d) (s <= 0: never), as when its broadcaster stalls.
+// bad_rate_after s / bad_channels_after s, for bad_format_for d: the chunks in [s, s + d) claim
+// 48 kHz / one channel (a publisher of the wrong format mid-run; s <= 0: never).
 #include <binloc_msgs/BinauralAudio.h>
 #include <binloc_msgs/NeckCommand.h>
 #include <geometry_msgs/TransformStamped.h>
@@ -50,6 +53,7 @@ class World {
     pnh.param("seed", seed, seed);
     pnh.param("audio", audio_, true);
     pnh.param("stop_audio_after", stop_after_, 0.0);
+    pnh.param("stop_audio_for", stop_for_, 0.0);
     pnh.param("hrtf", hrtf_path, hrtf_path);
     pnh.param("nan_every_chunks", nan_every_, 0);
     pnh.param("inf_every_chunks", inf_every_, 0);
@@ -59,6 +63,9 @@ class World {
     pnh.param("wait_for_subscribers", wait_for_subscribers_, 0);
     pnh.param("tf_pause_after", tf_pause_after_, 0.0);
     pnh.param("tf_pause_for", tf_pause_for_, 0.0);
+    pnh.param("bad_rate_after", bad_rate_after_, 0.0);
+    pnh.param("bad_channels_after", bad_channels_after_, 0.0);
+    pnh.param("bad_format_for", bad_format_for_, 0.0);
     started_ = wait_for_subscribers_ <= 0;
     hrtf_ = std::make_unique<binloc::HrtfSet>(binloc::HrtfSet::load(hrtf_path, 1.0, rate_));
     binloc::RendererParams params;
@@ -121,13 +128,17 @@ class World {
         tf_pause_after_ > 0.0 && since_start >= tf_pause_after_ && since_start < tf_pause_after_ + tf_pause_for_;
     if (index_ == 0) broadcast(head0, t0);
     if (!tf_paused) broadcast(head1, t0 + ros::Duration(dt));  // the next chunk's first sample: no repeated stamp
-    const bool stopped = stop_after_ > 0.0 && (t0 - start_).toSec() > stop_after_;
+    const bool stopped =
+        stop_after_ > 0.0 && since_start > stop_after_ && (stop_for_ <= 0.0 || since_start <= stop_after_ + stop_for_);
     if (audio_ && !stopped) {
       binloc_msgs::BinauralAudioPtr msg(new binloc_msgs::BinauralAudio);
       msg->header.stamp = t0;
       msg->header.frame_id = "head";
-      msg->sample_rate = rate_;
-      msg->channel_count = 2;
+      const auto within = [&](double after) {
+        return after > 0.0 && since_start >= after && since_start < after + bad_format_for_;
+      };
+      msg->sample_rate = within(bad_rate_after_) ? 48000.0 : rate_;
+      msg->channel_count = within(bad_channels_after_) ? 1 : 2;
       msg->channel_names = {"left", "right"};
       msg->first_sample_index = index_;
       msg->samples.resize(2 * static_cast<size_t>(chunk_));
@@ -165,7 +176,9 @@ class World {
   }
 
   Eigen::Vector2d source_;
-  double rate_ = 44100.0, stop_after_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0, tf_pause_for_ = 0.0;
+  double rate_ = 44100.0, stop_after_ = 0.0, stop_for_ = 0.0, faults_until_ = 0.0, tf_pause_after_ = 0.0,
+         tf_pause_for_ = 0.0;
+  double bad_rate_after_ = 0.0, bad_channels_after_ = 0.0, bad_format_for_ = 0.0;
   int chunk_ = 441, nan_every_ = 0, inf_every_ = 0, silence_every_ = 0, silence_chunks_ = 0;
   int wait_for_subscribers_ = 0;
   bool started_ = false;

@@ -64,7 +64,8 @@ std::string summary(const binloc::OfflinePipeline& pipeline, const binloc::Audio
     << " %); filter health: invalid_likelihood_points " << h.invalid_likelihood_points << ", rejected_components "
     << h.rejected_components << ", rejected_motions " << h.rejected_motions << ", failed_innovations "
     << h.failed_innovations << ", failed_downdates " << h.failed_downdates << ", dropped_hypotheses "
-    << h.dropped_hypotheses << ", skipped_updates " << h.skipped_updates << ", resets " << h.resets;
+    << h.dropped_hypotheses << ", skipped_updates " << h.skipped_updates << ", resets " << h.resets
+    << "; outlier_windows " << h.outlier_windows << ", reinitialisations " << h.reinitialisations;
   return s.str();
 }
 
@@ -75,7 +76,7 @@ void replay(const Options& o, const Recording& recording) {
   const binloc::Trajectory& trajectory = recording.trajectory;
   // The HRIRs are brought to the recording's rate (libmysofa), not the recording to theirs:
   // a few hundred short responses instead of minutes of audio through a sinc resampler.
-  const binloc::HrtfSet hrtf = binloc::HrtfSet::load(o.hrtf, 1.0, audio.sample_rate);
+  const binloc::HrtfSet hrtf = binloc::HrtfSet::load(o.hrtf, 1.0, audio.sample_rate, params.likelihood.elevationsDeg());
 
   binloc::OfflinePipeline pipeline(hrtf, params);
   const size_t windows = audio.frames() / pipeline.windowFrames();

@@ -18,6 +18,7 @@ struct Attributes {
   bool phase_lock = true;                      // align the filter releases to the audio chunk arrivals
   double phase_margin = 0.002;                 // s between a chunk's arrival and the filter release
   double late_chunk_grace = 0.004;             // s the phase-locked filter waits at most for an overdue chunk
+  double outage_grace = 2.0;                   // s a Localize goal stays paused on an outage before it ends
 
   /// The numeric attributes: the SetParam service's names and the nodelet's parameters of the
   /// same names (strategy has its own service).
@@ -30,9 +31,9 @@ std::string validate(const Attributes& a, const std::vector<std::string>& strate
 
 /// Sets attribute `name` of `a` to `value`; false (and `error` says why) for an unknown name.
 /// The caller still runs validate() on the result.
-bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string& error);
+bool setNumericAttribute(Attributes& a, const std::string& name, double value, std::string* error);
 /// Sets the strategy name; false when it does not fit.
-bool setStrategyName(Attributes& a, const std::string& name, std::string& error);
+bool setStrategyName(Attributes& a, const std::string& name, std::string* error);
 
 }  // namespace component
 }  // namespace binloc

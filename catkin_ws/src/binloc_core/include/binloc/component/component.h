@@ -22,6 +22,7 @@
 #include "binloc/component/attributes.h"
 #include "binloc/component/audio_input.h"
 #include "binloc/component/exception.h"
+#include "binloc/component/outage_pause.h"
 #include "binloc/component/pipeline.h"
 #include "binloc/component/pose_history.h"
 #include "binloc/component/ports.h"
@@ -105,7 +106,7 @@ class Component : private ActivityCodels {
   // ---- services (any non-real-time thread) ----
   /// Validates and queues a Localize request; returns its instance id (> 0), or 0 with `error`
   /// (an e_bad_param line) when refused.
-  std::uint32_t localize(const LocalizeGoal& goal, std::string& error);
+  std::uint32_t localize(const LocalizeGoal& goal, std::string* error);
   /// Interrupts the running Localize (function Stop, or a cancel of that instance).
   void interruptLocalize(std::uint32_t instance = 0);
   void reset();
@@ -150,6 +151,8 @@ class Component : private ActivityCodels {
   void lockPhase(std::int64_t release_ns);
   void awaitOverdueChunk(std::int64_t release_ns);
   void emitEnd(std::uint32_t instance, ActivityEnd end, const Exception& exception);
+  Exception outage(std::int64_t now_ns);
+  void publishZeroCommand();
 
   CodelState startCodel() override;
   CodelState execCodel() override;
@@ -178,8 +181,8 @@ class Component : private ActivityCodels {
   std::int64_t newest_arrival_ns_ = 0, newest_chunk_period_ns_ = 0;
   std::int64_t last_audio_ns_ = 0;
   std::uint64_t windows_ = 0, filter_steps_ = 0, tf_misses_ = 0, late_chunk_waits_ = 0;
-  std::uint64_t nonfinite_windows_ = 0, silent_windows_ = 0, nonfinite_inputs_ = 0, posterior_rejections_ = 0;
-  std::uint64_t clipped_windows_ = 0;
+  std::uint64_t nonfinite_inputs_ = 0, posterior_rejections_ = 0;
+  RefusedWindows refused_windows_;
   FilterHealth filter_health_;
   Exception last_gap_, last_tf_miss_, last_exception_;
   bool head_pose_known_ = false;
@@ -191,6 +194,7 @@ class Component : private ActivityCodels {
   LocalizeGoal goal_, pending_goal_;
   std::int64_t goal_start_ns_ = 0;
   std::uint64_t goal_gaps_ = 0, goal_tf_misses_ = 0;
+  OutagePause pause_;
   double goal_threshold_ = 0.0;
   std::uint64_t command_seq_ = 0, state_seq_ = 0;
 

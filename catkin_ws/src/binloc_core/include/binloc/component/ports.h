@@ -11,6 +11,7 @@
 #include "binloc/common/pose2.h"
 #include "binloc/component/exception.h"
 #include "binloc/filter/filter_health.h"
+#include "binloc/pipeline/window_refusal.h"
 #include "binloc/rt/task_stats.h"
 
 namespace binloc {
@@ -36,8 +37,8 @@ struct LikelihoodPort {
   double best_azimuth = 0.0;
   std::size_t peak_count = 0;
   std::array<double, kMaxPeaks> peak_azimuth{}, peak_log_likelihood{};
-  bool valid = false;    // stage 1 analysed the window (false: non-finite samples or digital silence)
-  bool clipped = false;  // refused: too many of its samples clipped (likelihood.max_clipped_fraction)
+  bool valid = false;  // stage 1 analysed the window (false: non-finite samples or digital silence)
+  WindowRefusal refusal = WindowRefusal::kNone;  // why it did not
   bool active = false;
   double statistic = 0.0, threshold = 0.0, noise_variance = 0.0;
 };
@@ -108,6 +109,9 @@ struct StatePort {
   char activity[kNameSize] = "Localize";
   CodelState codel = CodelState::kEther;
   std::uint32_t activity_instance = 0;  // goal sequence number of the running instance (0: none)
+  Exception paused_on;                  // the outage the running instance is paused on (none: running)
+  double paused_for = 0.0;              // s the pause has lasted
+  std::uint64_t pauses = 0;             // Localize pauses on outages (outage_grace) since the start
   Exception last_exception;             // the last exception raised by any service
   std::uint64_t audio_gaps = 0, audio_dropped_chunks = 0, windows = 0, filter_steps = 0;
   std::uint64_t late_chunk_waits = 0;  // filter runs that waited (bounded) for an overdue chunk

@@ -2,6 +2,7 @@
 // Parameters of the stage-1 azimuth pseudo-likelihood and activity detector.
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "binloc/common/param_table.h"
 
@@ -30,14 +31,27 @@ struct LikelihoodParams {
   StftWindow window = StftWindow::kHann;
   /// Analysis band, Hz. Default: the paper's source (white noise through a 1 kHz wide band-pass
   /// centred on 1 kHz), which is also where speech has most of its energy (first formant and the
-  /// lower second formant) and where the interaural phase is unambiguous. For wide-band speech
-  /// 300 to 3000 Hz gives sharper peaks at the cost of more noise-only bins.
+  /// lower second formant) and where the interaural phase is unambiguous. Up to 3 kHz speech
+  /// converges faster (independent scenes, espeak-ng speech at 20 dB, 10 seeds: time to -4 nats
+  /// 7.5 s against 9.3 s, final range error 0.5 % against 1.1 %, azimuth 0.11 against 0.15 deg)
+  /// and so reaches, in one of the 10, the filter's known failure at the switch from rotation to
+  /// translation; it costs 1.8 to 2.7 times the time per window with the elevated rings (0.18 to
+  /// 0.27 ms CPU, likelihood_bench: at or over stage 1's 0.2 ms budget), and the paper's band noise gains nothing: the
+  /// default stays.
   double band_low_hz = 500.0;
   double band_high_hz = 1500.0;
   /// Largest fraction of a window's samples (both ears) that may be clipped (clipping.h); a
   /// window with more is refused like one holding NaN or Inf: its interaural cues are the
   /// clipping's. 1 accepts every window.
   double max_clipped_fraction = 0.05;
+  /// Elevation range of the source, deg (the HRTF set's rings in it: HrtfSet::load's
+  /// elevations, elevationsDeg()): the likelihood is marginalised over it (elevation_marginal.h),
+  /// so that a talker above or below the ears is placed right in azimuth. The horizontal ring
+  /// is always used; min = max = 0 is the horizontal model alone (the seed paper's).
+  double elevation_min_deg = -20.0;
+  double elevation_max_deg = 40.0;
+  /// Spacing of the rings in that range, deg (the MIT KEMAR measured every 10 deg).
+  double elevation_step_deg = 10.0;
   /// Probability that a noise-only window is declared active.
   double false_alarm_rate = 1e-3;
   /// Exponential forgetting factor of the noise variance, per inactive window (0 < a <= 1).
@@ -46,6 +60,27 @@ struct LikelihoodParams {
   /// from the first valid window's residual (the part of both ears' spectra that no direction
   /// explains, which under the model is noise only, whether a source is on or not).
   double initial_noise_variance = 0.0;
+  /// Forgetting factor of the noise's interaural cross-spectrum shape (per band bin: the
+  /// spectrum and the coherence between the ears, see noise_model.h), per noise-only window.
+  /// 0: the noise is taken as white and independent between the ears (the paper's model).
+  double noise_shape_adaptation = 0.01;
+  /// Upper bound of the learnt interaural coherence of the noise (< 1: the whitening stays finite
+  /// for a fully coherent noise).
+  double noise_max_coherence = 0.99;
+  /// The first windows of this duration after start-up (or reset) are noise by declaration: the
+  /// estimator listens to the room, learns its noise (a radio, a fan, babble: whatever is there
+  /// then becomes part of the noise and stops pulling the estimate) and reports no activity.
+  double noise_learning_s = 0.0;
+  /// Re-learn the noise level when the part of the windows that no direction explains (the
+  /// residual, noise only under the model) stays this many times above what the noise model
+  /// predicts behind a source (averaged over ~5 windows): the noise got louder while every window
+  /// looked active, which would otherwise never be learnt (or a loud source's misfit to the model
+  /// outweighs the noise: the likelihood then counts it as noise).
+  double noise_relearn_ratio = 1.5;
+  /// CUSUM threshold of the noise change detector on noise-only windows (the detection
+  /// statistic standardised by its null law, drift 0.5): above it the noise shape is re-learnt
+  /// from scratch (the statistics changed, e.g. babble started).
+  double noise_change_threshold = 10.0;
   /// Number of likelihood peaks reported (the front/back pair needs 2).
   size_t max_peaks = 4;
   /// Noise-only windows simulated at construction to calibrate the detector's null law, and
@@ -56,6 +91,9 @@ struct LikelihoodParams {
   size_t calibration_windows = 4000;
   unsigned calibration_seed = 20130614;
 
+  /// The elevations of the range, deg, from elevation_min_deg every elevation_step_deg: the
+  /// rings to load (HrtfSet::load).
+  std::vector<double> elevationsDeg() const;
   /// Empty when the parameters are consistent, else a one-line message naming the parameter.
   std::string validate() const;
   /// The `likelihood` section of a parameter file (`window` is "hann" or "rectangular").
