@@ -49,7 +49,7 @@ gtest: [libgtest-dev, googletest]
 imagemagick: [imagemagick]
 libasound2-dev: [libasound2-dev]
 libboost-dev: [libboost-dev]
-libfftw3: [libfftw3-3, libfftw3-dev]
+libfftw3: [libfftw3-dev]  # bookworm has no libfftw3-3 (upstream base.yaml names it): -dev pulls libfftw3-double3
 liblcm-dev: [liblcm-dev]
 nlohmann-json-dev: [nlohmann-json3-dev]
 libsndfile1-dev: [libsndfile1-dev]

@@ -100,7 +100,7 @@ def uses(path, text, ros_keys):
                 found.append(HEADERS[head])
             elif m.group(2) and head in ros_keys:
                 found.append(head)
-    if name.endswith(('.py', '.cpp', '.sh')):
+    if name.endswith(('.py', '.cpp', '.h', '.sh')):
         for m in PY_IMPORT.finditer(text):
             modules = [m.group(1)] if m.group(1) else [w.split('.')[0].split(' as ')[0].strip()
                                                        for w in m.group(2).split(',')]
