@@ -59,12 +59,14 @@ void BM_ProcessWindow(benchmark::State& state) {
 }
 BENCHMARK(BM_ProcessWindow)->Unit(benchmark::kMicrosecond);
 
-// The same with the default elevation range's rings (-20 to +40 deg every 10 deg, the
-// likelihood marginalised over them): what the component and binloc_replay run.
+// The same with the rings of -20 to +40 deg every 10 deg, the likelihood marginalised over them
+// (likelihood.elevation_min_deg/max_deg): what the component and binloc_replay run when asked.
 void BM_ProcessWindowElevated(benchmark::State& state) {
-  static const HrtfSet elevated = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
-  const double fs = elevated.sampleRate();
   LikelihoodParams params;
+  params.elevation_min_deg = -20.0;
+  params.elevation_max_deg = 40.0;
+  static const HrtfSet elevated = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, params.elevationsDeg());
+  const double fs = elevated.sampleRate();
   params.band_high_hz = static_cast<double>(state.range(0));
   AzimuthEstimator est(elevated, fs, params);
   BinauralRenderer ren(elevated, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 1));

@@ -222,16 +222,21 @@ TEST(AzimuthEstimator, HannFramesCarryFewerEffectiveDegreesOfFreedom) {
 // variance, must follow it: mean and variance of 2000 windows against the calibrated law's,
 // within 4 standard errors (the calibration's own 4000 windows included). And the calibration is
 // deterministic: a second estimator gets the same law, another seed a different one.
-// The KEMAR set with its rings from -20 to +40 deg elevation (the default likelihood range).
+// The likelihood marginalised over -20 to +40 deg elevation, and the KEMAR set with those rings.
+LikelihoodParams elevatedParams() {
+  LikelihoodParams p;
+  p.elevation_min_deg = -20.0;
+  p.elevation_max_deg = 40.0;
+  return p;
+}
 const HrtfSet& kemarElevated() {
-  static const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
+  static const HrtfSet set = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, elevatedParams().elevationsDeg());
   return set;
 }
 
 // The statistic of processed noise windows has the calibrated law's mean and variance.
-void expectNullLawMatchesProcessedNoise(const HrtfSet& hrtf) {
+void expectNullLawMatchesProcessedNoise(const HrtfSet& hrtf, LikelihoodParams p = {}) {
   const double fs = hrtf.sampleRate(), std = 0.01;
-  LikelihoodParams p;
   p.initial_noise_variance = std * std;
   p.noise_adaptation = 1e-12;  // keep the true variance
   AzimuthEstimator est(hrtf, fs, p);
@@ -269,8 +274,9 @@ TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoise) { expectNullLawMa
 // With the elevated rings the maximum runs over more directions: a higher null law, still the
 // processed noise's.
 TEST(AzimuthEstimator, CalibratedNullLawMatchesProcessedNoiseOverElevatedDirections) {
-  expectNullLawMatchesProcessedNoise(kemarElevated());
-  const AzimuthEstimator flat(kemar(), kemar().sampleRate()), raised(kemarElevated(), kemar().sampleRate());
+  expectNullLawMatchesProcessedNoise(kemarElevated(), elevatedParams());
+  const AzimuthEstimator flat(kemar(), kemar().sampleRate()),
+      raised(kemarElevated(), kemar().sampleRate(), elevatedParams());
   EXPECT_GT(raised.nullLocation() + raised.nullShape() * raised.nullScale(),
             flat.nullLocation() + flat.nullShape() * flat.nullScale());
 }
@@ -281,7 +287,8 @@ TEST(AzimuthEstimator, TheHorizontalRangeIsTheHorizontalModel) {
   const double fs = kemar().sampleRate();
   LikelihoodParams flat;
   flat.elevation_min_deg = flat.elevation_max_deg = 0.0;
-  AzimuthEstimator alone(kemar(), fs), restricted(kemarElevated(), fs, flat), marginal(kemarElevated(), fs);
+  AzimuthEstimator alone(kemar(), fs), restricted(kemarElevated(), fs, flat),
+      marginal(kemarElevated(), fs, elevatedParams());
   BinauralRenderer ren(kemar(), fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 3));
   std::vector<float> x(2 * alone.windowFrames());
   ren.render(at(deg2rad(40.0), 1.5), at(deg2rad(40.0), 1.5), x.data(), alone.windowFrames());
@@ -304,7 +311,7 @@ TEST(AzimuthEstimator, AnElevatedTalkerIsFoundInAzimuthByTheElevationMarginal) {
   const double fs = kemar().sampleRate();
   const HrtfSet raised = HrtfSet::fromRing(readSofaRing(kDefaultSofaPath, 0.0, 30.0), 1.0, "KEMAR at 30 deg");
   for (const double deg : {40.0, 110.0}) {
-    AzimuthEstimator horizontal(kemar(), fs), marginal(kemarElevated(), fs);
+    AzimuthEstimator horizontal(kemar(), fs), marginal(kemarElevated(), fs, elevatedParams());
     BinauralRenderer ren(raised, fs, std::make_unique<BandNoiseSource>(fs, 1000, 1000, 5));
     std::vector<float> x(2 * marginal.windowFrames());
     std::vector<double> flat_errors, errors;

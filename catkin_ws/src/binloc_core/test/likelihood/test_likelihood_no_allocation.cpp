@@ -9,12 +9,14 @@ namespace binloc {
 namespace {
 
 // The real-time component calls process() at 20 Hz: no heap allocation after construction,
-// for valid, silent and non-finite windows alike, with the elevated rings of the default
-// elevation range (the marginal over elevation included).
+// for valid, silent and non-finite windows alike, with the elevated rings of -20..+40 deg
+// (the marginal over elevation included).
 TEST(AzimuthEstimator, ProcessDoesNotAllocate) {
-  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, LikelihoodParams().elevationsDeg());
-  ASSERT_EQ(hrtf.elevated().size(), 6u);
   LikelihoodParams p;
+  p.elevation_min_deg = -20.0;
+  p.elevation_max_deg = 40.0;
+  const HrtfSet hrtf = HrtfSet::load(kDefaultSofaPath, 1.0, 0.0, p.elevationsDeg());
+  ASSERT_EQ(hrtf.elevated().size(), 6u);
   p.calibration_windows = 100;
   AzimuthEstimator est(hrtf, hrtf.sampleRate(), p);
   std::vector<float> noise(2 * est.windowFrames()), zeros(noise.size(), 0.0f), bad(noise.size(), 0.1f);

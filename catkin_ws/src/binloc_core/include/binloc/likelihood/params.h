@@ -47,9 +47,14 @@ struct LikelihoodParams {
   /// Elevation range of the source, deg (the HRTF set's rings in it: HrtfSet::load's
   /// elevations, elevationsDeg()): the likelihood is marginalised over it (elevation_marginal.h),
   /// so that a talker above or below the ears is placed right in azimuth. The horizontal ring
-  /// is always used; min = max = 0 is the horizontal model alone (the seed paper's).
-  double elevation_min_deg = -20.0;
-  double elevation_max_deg = 40.0;
+  /// is always used; min = max = 0 is the horizontal model alone (the seed paper's), the
+  /// default: with the filter's model-mismatch adaptation a talker up to 30 deg above the ears is
+  /// already within 3 deg, while the marginal over -20..+40 flattens the likelihood of a head
+  /// whose elevated rings sound alike (a rigid sphere: 0.02 -> 5 deg) and lets an in-band
+  /// interferer pull harder (2.6 -> 5 deg); it gains on KEMAR-like heads (30 deg up: 2.6 ->
+  /// 0.5 deg). Scenes, 10 seeds: bench/scenes/monte_carlo.py with --params.
+  double elevation_min_deg = 0.0;
+  double elevation_max_deg = 0.0;
   /// Spacing of the rings in that range, deg (the MIT KEMAR measured every 10 deg).
   double elevation_step_deg = 10.0;
   /// Probability that a noise-only window is declared active.
