@@ -20,7 +20,7 @@ set(CATKIN_ENABLE_TESTING OFF CACHE BOOL "" FORCE)
 set(CMAKE_DISABLE_FIND_PACKAGE_benchmark ON)
 add_subdirectory(${WS}/binloc_core core EXCLUDE_FROM_ALL)
 add_library(fuzz_core INTERFACE)
-target_link_libraries(fuzz_core INTERFACE binloc_io binloc_hrtf binloc_likelihood binloc_replay binloc_sim
+target_link_libraries(fuzz_core INTERFACE binloc_io binloc_io_params binloc_hrtf binloc_likelihood binloc_replay binloc_sim
   binloc_component)
 target_include_directories(fuzz_core INTERFACE ${WS}/binloc_core/include)
 

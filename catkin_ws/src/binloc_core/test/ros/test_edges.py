@@ -41,7 +41,7 @@ class EdgesTest(unittest.TestCase):
         self.recorder = Recorder()
         self.lock, self.keep, self.wait_for = self.recorder.lock, self.recorder.keep, self.recorder.wait_for
         self.logs, self.states = [], []
-        rospy.Subscriber('/rosout', Log, self.keep(self.logs))
+        self.rosout = rospy.Subscriber('/rosout', Log, self.keep(self.logs))
         rospy.Subscriber('/binloc/state', ComponentState, self.keep(self.states))
         self.diagnostics = []
         rospy.Subscriber('/diagnostics', DiagnosticArray, self.keep(self.diagnostics))
@@ -125,8 +125,12 @@ class EdgesTest(unittest.TestCase):
         self.assertEqual(running.get_state(), GoalStatus.ACTIVE, 'reported, not stopped')
         self.wait_for(lambda: self.writers()[-1].level == DiagnosticStatus.OK, 15, 'the report to clear')
 
-        # A second component in the same namespace, in a manager of its own.
+        # A second component in the same namespace, in a manager of its own. Its refusal comes
+        # within milliseconds of the load: wait until the new manager's /rosout publisher has
+        # reached this test, or /rosout (not latched) drops the FATAL line before we listen.
+        reached = self.rosout.get_num_connections()
         manager = self.load('manager', '__name:=manager2', '__ns:=/binloc')
+        self.wait_for(lambda: self.rosout.get_num_connections() > reached, 30, 'the second manager on /rosout')
         second = self.load('load', 'binloc_core/BinlocNodelet', '/binloc/manager2', '__name:=binloc2',
                            '__ns:=/binloc')
         # A component given a parameter of the wrong type.
