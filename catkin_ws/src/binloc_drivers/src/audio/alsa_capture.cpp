@@ -4,6 +4,7 @@
 #include <string>
 
 #include "binloc/rt/clock.h"
+#include "binloc_drivers/audio/alsa_format.h"
 #include "binloc_drivers/audio/capture_clock.h"
 
 namespace binloc_drivers {
@@ -11,18 +12,6 @@ namespace audio {
 namespace {
 
 using binloc::rt::monotonicNowNs;
-
-snd_pcm_format_t alsaFormat(SampleFormat format) {
-  switch (format) {
-    case SampleFormat::kS16LE:
-      return SND_PCM_FORMAT_S16_LE;
-    case SampleFormat::kS32LE:
-      return SND_PCM_FORMAT_S32_LE;
-    case SampleFormat::kFloatLE:
-      return SND_PCM_FORMAT_FLOAT_LE;
-  }
-  return SND_PCM_FORMAT_UNKNOWN;
-}
 
 constexpr int kWaitMs = 50;  // bound on how long a stop request waits
 

@@ -23,11 +23,13 @@
 #include <string>
 
 #include "binloc/rt/clock.h"
+#include "binloc_drivers/audio/alsa_format.h"
 #include "binloc_drivers/audio/fake_audio_ring.h"
 
 namespace {
 
 using binloc::rt::monotonicNowNs;
+using binloc_drivers::audio::alsaFormat;
 using binloc_drivers::audio::FakeAudioHeader;
 using binloc_drivers::audio::FakeAudioRingReader;
 using binloc_drivers::audio::framesAt;
@@ -213,18 +215,6 @@ const snd_pcm_ioplug_callback_t kCallbacks = [] {
   cb.dump = fakeDump;
   return cb;
 }();
-
-snd_pcm_format_t alsaFormat(SampleFormat format) {
-  switch (format) {
-    case SampleFormat::kS16LE:
-      return SND_PCM_FORMAT_S16_LE;
-    case SampleFormat::kS32LE:
-      return SND_PCM_FORMAT_S32_LE;
-    case SampleFormat::kFloatLE:
-      return SND_PCM_FORMAT_FLOAT_LE;
-  }
-  return SND_PCM_FORMAT_UNKNOWN;
-}
 
 int openFakePcm(snd_pcm_t** pcmp, const char* name, snd_config_t* conf, snd_pcm_stream_t stream, int mode) {
   std::string shm = "/binloc_fake_audio";
